@@ -4,7 +4,7 @@
 use locotrackwear::contact::conicity::{
     equivalent_conicity, equivalent_conicity_harmonic, rolling_radius_difference,
 };
-use locotrackwear::contact::geometry::WheelRailGeometry;
+use locotrackwear::contact::geometry::{GapMinimum, WheelRailGeometry};
 use locotrackwear::contact::profile::{ProfileError, RailProfile, WheelProfile};
 use locotrackwear::contact::{ContactSet, RailPose, WheelsetPose};
 use locotrackwear::frame::Side;
@@ -364,25 +364,53 @@ fn symmetric_wheelset_gives_equal_contacts() {
         let (mut l, mut rr) = (ContactSet::default(), ContactSet::default());
         g.search(Side::Left, &w, &ws, &RailPose::default(), &mut l);
         g.search(Side::Right, &w, &ws, &RailPose::default(), &mut rr);
-        assert_eq!(l.count, 1);
-        assert_eq!(rr.count, 1);
-        let (a, b) = (l.points[0], rr.points[0]);
+        // S1002 on UIC60 1:40 centred is nearly conformal on the tread: two lobes (taping line
+        // and 7.7 mm inboard) in one penetration zone; LMA on CHN60N has one
+        assert_eq!(l.count, rr.count);
+        assert!(l.count >= 1);
+        for (a, b) in l.as_slice().iter().zip(rr.as_slice()) {
+            assert!((a.rolling_radius - b.rolling_radius).abs() < 1e-12);
+            assert!((a.angle - b.angle).abs() < 1e-12);
+            assert!((a.penetration - b.penetration).abs() < 1e-12);
+            assert!((a.y + b.y).abs() < 1e-12 && (a.z - b.z).abs() < 1e-12);
+            assert!((a.rail_lever_y + b.rail_lever_y).abs() < 1e-12);
+        }
+        let a = l
+            .as_slice()
+            .iter()
+            .cloned()
+            .max_by(|p, q| p.penetration.total_cmp(&q.penetration))
+            .unwrap();
         println!(
-            "{wn}/{rn}: r {:.6} m, angle {:.5} rad, s_w {:.2} mm, pen {:.2} um",
+            "{wn}/{rn}: {} contacts; deepest r {:.6} m, angle {:.5} rad, s_w {:.2} mm, pen {:.2} um",
+            l.count,
             a.rolling_radius,
             a.angle,
             a.s_wheel * 1e3,
             a.penetration * 1e6
         );
-        assert!((a.rolling_radius - b.rolling_radius).abs() < 1e-12);
-        assert!((a.angle - b.angle).abs() < 1e-12);
-        assert!((a.penetration - b.penetration).abs() < 1e-12);
-        assert!((a.y + b.y).abs() < 1e-12 && (a.z - b.z).abs() < 1e-12);
-        assert!((a.rail_lever_y + b.rail_lever_y).abs() < 1e-12);
-        // contact near the taping line on the crown, small positive angle (tread)
+        // deepest contact near the taping line on the crown, small positive angle (tread)
         assert!(a.s_wheel.abs() < 0.01 && a.angle > 0.0 && a.angle < 0.1);
-        // penetration 50 um along the vertical -> ~50 um normal (cos of a small angle), 0.1 %
-        assert!((a.penetration - 5e-5).abs() < 5e-8, "{}", a.penetration);
+        let mut minima = [GapMinimum::default(); 16];
+        let n = g.gap_minima(Side::Left, &w, &ws, &RailPose::default(), &mut minima);
+        let deepest = minima[..n].iter().map(|m| -m.gap).fold(0.0, f64::max);
+        if l.count == 1 {
+            // one lobe: 50 um along the vertical -> ~50 um normal (cos of a small angle), 0.1 %
+            assert!((a.penetration - 5e-5).abs() < 5e-8, "{}", a.penetration);
+        } else {
+            // lobes of one zone share their col: every lobe keeps less than its full depth,
+            // and the Hertz sum stays above the law's lower bound 2^-0.5 of the deepest lobe
+            // alone (two equal lobes over a flat col)
+            let shares: f64 = l.as_slice().iter().map(|c| c.penetration.powf(1.5)).sum();
+            let full: f64 = minima[..n]
+                .iter()
+                .map(|m| (-m.gap).max(0.0).powf(1.5))
+                .sum();
+            let ratio = shares / deepest.powf(1.5);
+            println!("  Hertz sum of the lobes / deepest lobe alone: {ratio:.4}");
+            assert!(ratio > 0.5f64.sqrt() && shares < full * 0.9999);
+            assert!(a.penetration < deepest);
+        }
     }
 }
 
@@ -695,9 +723,9 @@ fn rail_pose_is_consistent_with_wheelset_pose() {
             );
             assert!((p.rail_lever_y - q.rail_lever_y).abs() < 1e-12);
         }
-        // rail roll: at the contact both tangents are parallel, so the angle derived from the
-        // rolled rail equals the wheel's own profile angle atan(r'(s_w)) (wheelset not rolled
-        // or yawed); a wrong roll sign would show as a 2 t mismatch
+        // rail roll: at the contact both tangents are (nearly) parallel, so the angle derived
+        // from the rolled rail equals the wheel's own profile angle atan(r'(s_w)) (wheelset not
+        // rolled or yawed); a wrong roll sign would show as a 2 t = 4e-3 rad mismatch
         for t in [-2e-3, 2e-3] {
             let ws = WheelsetPose {
                 y: 1e-3,
@@ -717,8 +745,10 @@ fn rail_pose_is_consistent_with_wheelset_pose() {
             assert!(b.count >= 1);
             for p in b.as_slice() {
                 let wheel_angle = w.slope(p.s_wheel).atan();
+                // the stationary point of the normal gap differs from parallel tangents by
+                // g z_r' z_r'' / (1 + z_r'^2) (1e-4 rad at this 0.1 mm penetration)
                 assert!(
-                    (p.angle - wheel_angle).abs() < 1e-6,
+                    (p.angle - wheel_angle).abs() < 5e-4,
                     "{side:?} roll {t}: {} vs {wheel_angle}",
                     p.angle
                 );
@@ -730,6 +760,95 @@ fn rail_pose_is_consistent_with_wheelset_pose() {
             (tc_z + 0.082).abs() < 1e-3
                 && side.sigma() * tc_y > 0.7175
                 && side.sigma() * tc_y < 0.76
+        );
+    }
+}
+
+/// Resultant Hertz-law normal force direction sum `sum pen^1.5 n` (track frame y, z) of one
+/// wheel at lateral position `y`, lowered 0.1 mm below its touching height.
+fn resultant(
+    g: &WheelRailGeometry,
+    w: &WheelProfile,
+    side: Side,
+    rail: &RailPose,
+    y: f64,
+) -> [f64; 2] {
+    let ws0 = WheelsetPose {
+        y,
+        z: 0.0,
+        roll: 0.0,
+        yaw: 2e-3,
+    };
+    let (_, dz) = g.rigid_contact(side, w, &ws0, rail).unwrap();
+    let ws = WheelsetPose {
+        z: dz - 1e-4,
+        ..ws0
+    };
+    let mut set = ContactSet::default();
+    g.search(side, w, &ws, rail, &mut set);
+    let mut f = [0.0, 0.0];
+    for c in set.as_slice() {
+        let n = c.penetration.powf(1.5);
+        let (sd, cd) = c.angle.sin_cos();
+        f[0] += n * (-side.sigma() * sd);
+        f[1] += n * cd;
+    }
+    f
+}
+
+/// Largest relative change of the resultant between neighbouring positions `y0 + k dy`.
+fn largest_jump(
+    g: &WheelRailGeometry,
+    w: &WheelProfile,
+    side: Side,
+    rail: &RailPose,
+    y0: f64,
+    dy: f64,
+    n: usize,
+) -> (f64, f64) {
+    let mut prev = resultant(g, w, side, rail, y0);
+    let (mut worst, mut at) = (0.0, y0);
+    for k in 1..=n {
+        let y = y0 + k as f64 * dy;
+        let f = resultant(g, w, side, rail, y);
+        let d = ((f[0] - prev[0]).hypot(f[1] - prev[1])) / f[0].hypot(f[1]);
+        if d > worst {
+            worst = d;
+            at = y;
+        }
+        prev = f;
+    }
+    (worst, at)
+}
+
+/// The normal contact is continuous in the pose across the S1002 flange root / flank
+/// transition on a rolled, displaced rail (the state of the leading outer wheel on the R300
+/// arc on flexible track): the resultant of the contact forces changes steeply there (the
+/// contact runs over the conformal zone within microns) but its largest step-to-step change
+/// shrinks with the step (a jump would stay). Wheelset 4..8.5 mm from the rail in 2 um steps,
+/// then 40 um around the steepest place in 2 um and 0.25 um steps.
+#[test]
+fn normal_contact_is_continuous_across_flange_root_and_flank() {
+    let (g, w) = default_geometry();
+    for side in Side::BOTH {
+        let sg = side.sigma();
+        let rail = RailPose {
+            y: sg * 1.75e-3,
+            z: 0.0,
+            roll: -sg * 6.5e-3,
+        };
+        let dir = sg;
+        let (coarse, at) = largest_jump(&g, &w, side, &rail, rail.y + dir * 4e-3, dir * 2e-6, 2250);
+        let y0 = at - dir * 20e-6;
+        let (j2, _) = largest_jump(&g, &w, side, &rail, y0, dir * 2e-6, 20);
+        let (j025, _) = largest_jump(&g, &w, side, &rail, y0, dir * 0.25e-6, 160);
+        println!(
+            "{side:?}: steepest at y = {:.4} mm: relative change {coarse:.4} per 2 um, {j2:.4} per 2 um, {j025:.4} per 0.25 um",
+            at * 1e3
+        );
+        assert!(
+            j2 > 0.0 && j025 < 0.3 * j2,
+            "not continuous: {j025} vs {j2}"
         );
     }
 }

@@ -206,8 +206,9 @@ fn max_sliding_mean(x: &[f64], n: usize) -> f64 {
 fn r300_leading_outer_wheel_in_flange_contact_below_nadal() {
     // R300 case (rigid track, irregularities on). Q/P is evaluated as the safety standards do
     // (EN 14363: sliding mean over 2 m of track) against Nadal's limit for the 70 deg flange;
-    // the instantaneous maximum is printed too (the flange-root/flank contact of S1002 on
-    // UIC60 chatters, see the issue note).
+    // the instantaneous maximum is printed too. Flange contact: some contact of the wheel on a
+    // face steeper than 60 deg (S1002 on UIC60 1:40 runs in two-point contact there: flange
+    // root at about 32 deg plus the 70 deg flank).
     let mut p = Params::default();
     p.track.flexible = false;
     p.wear.enabled = false;
@@ -217,7 +218,10 @@ fn r300_leading_outer_wheel_in_flange_contact_below_nadal() {
     let mut qp = Vec::new();
     curve_run(p, |s| {
         let w = &s.outputs().wheelset[0].wheel[0]; // leading wheelset, left = outer
-        max_angle = max_angle.max(w.contact_angle);
+        let wc = s.wheel_contact(0, Side::Left);
+        for c in &wc.contacts[..wc.count] {
+            max_angle = max_angle.max(c.point.angle);
+        }
         qp.push(w.derailment_coefficient);
     });
     let window = (2.0 / (speed * 1e-3)).round() as usize; // samples every 1 ms
@@ -235,10 +239,14 @@ fn r300_leading_outer_wheel_in_flange_contact_below_nadal() {
     assert!(qp_2m < nadal, "Q/P {qp_2m} above Nadal {nadal}");
 }
 
-/// Wear area of the leading outer wheel after a short run on the R300 arc (rigid track).
+/// Wear area of the leading outer wheel after a short run on the R300 arc (rigid track,
+/// smooth: with irregularities the run is sensitive to the smallest change, a friction change
+/// of 1e-9 moves the 5 s wear area by 1.3 %, which would hide the nanometre profile change
+/// at mileage factor 1; on the smooth arc that sensitivity is 4e-7).
 fn wear_after_short_curve(strategy: i32, factor: f64) -> (f64, u64) {
     let mut p = Params::default();
     p.track.flexible = false;
+    p.irregularity.enabled = false;
     p.layout.tangent_in = 10.0;
     p.layout.transition_in = 30.0;
     p.layout.circular = 300.0;

@@ -35,25 +35,54 @@
 //! Both sides are computed in a mirrored cross-section frame (`eta = -sigma y`, positive
 //! towards the track centre, `z` up; angles mirrored by `-sigma`), so one code path serves both
 //! wheels. For each `s_w` the trace point is expressed in the displaced rail's own frame
-//! `(y_r, z_r)`; the gap `g(s_w) = w_wheel - z_r(y_r)` is measured along the rail's local vertical.
+//! `(y_r, z_r)`; the gap is the vertical overlap `w_wheel - z_r(y_r)` projected on the rail
+//! normal, `g(s_w) = (w_wheel - z_r(y_r)) cos(gamma)`, `gamma = atan(-z_r')` (the normal
+//! distance of two locally parallel surfaces; the neglected curvature term is second order in
+//! the penetration). Minimising the normal gap rather than the vertical one matters in
+//! conformal zones, where the vertical gap is flat within microns over millimetres and its
+//! minimum wanders, while the normal penetration still peaks where the contact really is; it
+//! also makes the penetration's derivative with respect to a rail or wheelset displacement the
+//! contact normal (checked in the tests).
 //! The search samples `g` over the part of the wheel facing the rail head: `search` every
 //! 2 [`SCAN_STEP`] (2 mm), adding the midpoint of a coarse interval unless the cubic Hermite
 //! interpolant of its ends (values and slopes) stays above [`SKIP_ABOVE`] (0.1 mm: no
 //! penetration can hide there; the Hermite error for the smoothed profiles is below ~30 um);
 //! `min_gap`, `gap_minima` and `rigid_contact` sample every 1 mm. Every interior local minimum
 //! is bracketed by its neighbours and refined to 1e-9 m in
-//! `s_w` by the Illinois (modified regula falsi) method on `g'(s_w) ∝ W'(y_r) - z_r'(y_r)`
-//! (parallel tangents). Separate local minima with penetration are separate contacts (tread,
-//! flange root, flange). Only a ripple is merged: two neighbouring penetrating minima whose
-//! penetration zones connect (every sample between them penetrates) and whose separating ridge
-//! rises above the shallower minimum by less than [`RIPPLE`] (25 % *assumed*) of its depth are
-//! one contact (the deeper minimum, by normal penetration). At most
-//! [`MAX_CONTACTS`] are kept (the deepest by normal penetration), ordered by `s_w`.
+//! `s_w` by the Illinois (modified regula falsi) method on `g'(s_w)` (parallel tangents up to
+//! the `g z_r' z_r''` term of the projection).
+//!
+//! # Penetration zones and lobes (continuous multi-point contact)
+//! A penetrating coarse minimum only locates a *zone*: the connected range of `s_w` where the
+//! wheel penetrates the rail. The zone is sampled on a fixed grid `s_j = j FINE_STEP`
+//! ([`FINE_STEP`] 0.5 mm, fixed in wheel coordinates so the samples are continuous functions of
+//! the pose), outwards from the minimum until the gap opens. Every interior local minimum of
+//! the fine samples is a *lobe*, refined as above; a zone narrower than the grid is its coarse
+//! minimum. Separate zones (tread and flange, well apart) are separate contacts. Two lobes of
+//! one zone (a conformal flange root and flank, or the ripples of a worn profile) share the
+//! penetration of the col between them, `d_c` (the smallest sampled penetration between
+//! them): with `d_a, d_b` the depths of the lobes above the col and `t = d_b / (d_a + d_b)`,
+//! lobe a keeps `delta_a - d_c t` and lobe b `delta_b - d_c (1 - t)` (*our choice*). This
+//! law is continuous in the pose: when the col opens (`d_c = 0`) both keep their full depth
+//! (two separate contacts), when a lobe flattens into the col (`d_b -> 0`) its share goes to
+//! zero and the other keeps its full depth, and it is symmetric when the two swap depth. Its
+//! cost: a flat col softens the zone, down to `2^-0.5` of the deepest lobe's Hertz force for
+//! two equal lobes over a flat col (centred S1002 wheelset on UIC60 1:40: 0.88). Squared
+//! weights `t^2, (1 - t)^2` (which never soften) were tried and discarded: they raise the
+//! shallow lobe's share by `1 + 2 d_c / (d_a + d_b)` per unit depth, a stiff, strongly
+//! direction-changing law, and the R300 run with irregularities went unstable (0..521 kN).
+//! Picking one
+//! minimum per connected zone (the first implementation//! minimum per connected zone (the first implementation merged minima whose ridge rose less
+//! than 25 % above the shallower one and kept the deeper) made the
+//! contact point jump between the S1002 flange root (about 32 deg) and flank (70 deg) of the
+//! UIC60 1:40 gauge corner: on the R300 arc the leading outer wheel load then oscillated
+//! 57..186 kN at about 1.4 kHz on flexible track (the rail's local torsion on the contact
+//! stiffness) where the lobe split gives 122..127 kN (rigid track 122..127 kN).
+//! At most [`MAX_CONTACTS`] lobes are kept (the largest effective penetrations), in `s_w` order.
 //!
 //! Per contact:
-//! - `penetration = -g cos(gamma)`, `gamma = atan(-z_r')` the contact angle in the rail frame
-//!   (the vertical overlap of two locally parallel surfaces projected on their normal; the
-//!   neglected curvature term is second order in the penetration);
+//! - `penetration = -g` (its share, above, for lobes of one zone), `gamma` the contact angle
+//!   in the rail frame;
 //! - `angle = gamma + beta + sigma * rail.roll` relative to the track frame (rail normal);
 //! - the contact point is the midpoint of the wheel and rail surface points (each body takes half
 //!   of the compression); `x, y, z` relative to the wheelset centre, `rail_lever_y/z` relative
@@ -74,9 +103,10 @@ use serde::{Deserialize, Serialize};
 
 /// Scan step of the gap along `s_w` (m).
 pub const SCAN_STEP: f64 = 1.0e-3;
-/// Two penetrating minima are merged when the gap between them rises above the shallower one
-/// by less than this fraction of its depth (ripples of a worn profile), see the module doc.
-pub const RIPPLE: f64 = 0.25;
+/// Fixed fine grid of the penetration zones (m), see the module doc.
+pub const FINE_STEP: f64 = 0.5e-3;
+/// Most fine samples of one zone.
+const FINE_MAX: usize = 192;
 /// `search` samples the scan midpoints only where the cubic Hermite estimate of the gap
 /// between the 2 mm coarse samples comes below this (m); see the module doc.
 pub const SKIP_ABOVE: f64 = 0.1e-3;
@@ -128,9 +158,11 @@ struct Sample {
     s: f64,
     /// rail-frame lateral coordinate of the trace point
     u: f64,
-    /// gap along the rail-frame vertical (m)
+    /// normal gap (m): the rail-frame vertical gap projected on the rail normal at `u`
     g: f64,
-    /// wheel slope minus rail slope (sign of dg/ds)
+    /// gap along the rail-frame vertical (m)
+    gv: f64,
+    /// derivative of the normal gap `g` with respect to `u` (sign of dg/ds)
     f: f64,
     /// trace point in the mirrored frame
     px: f64,
@@ -418,13 +450,17 @@ impl WheelRailGeometry {
         let w = -d_eta * fr.sb + d_z * fr.cb - self.h_tc;
         let nu = n_eta * fr.cb + n_z * fr.sb;
         let nw = -n_eta * fr.sb + n_z * fr.cb;
-        let (zr, zr1, _) = self.rail.eval3(u);
+        let (zr, zr1, zr2) = self.rail.eval3(u);
         let slope_w = -nu / nw;
+        let gv = w - zr;
+        let c2 = 1.0 / (1.0 + zr1 * zr1);
+        let c = c2.sqrt();
         Sample {
             s,
             u,
-            g: w - zr,
-            f: slope_w - zr1,
+            g: gv * c,
+            gv,
+            f: c * ((slope_w - zr1) - gv * zr1 * zr2 * c2),
             px,
             p_eta,
             p_z,
@@ -597,7 +633,7 @@ impl WheelRailGeometry {
         let fr = self.frame(side, ws, rail);
         let mut c = [(Sample::default(), 0.0); MAX_CANDIDATES];
         match self.minima(&fr, wheel, &mut c, f64::INFINITY, f64::INFINITY) {
-            (_, Some(g)) => g.g,
+            (_, Some(g)) => g.gv,
             _ => f64::INFINITY,
         }
     }
@@ -621,7 +657,7 @@ impl WheelRailGeometry {
         let m_eta = 0.5 * (q_eta + v.p_eta);
         let m_z = 0.5 * (q_z + v.p_z);
         ContactPoint {
-            penetration: -v.g * gamma.cos(),
+            penetration: -v.g,
             angle,
             s_wheel: v.s,
             s_rail: v.u,
@@ -668,42 +704,131 @@ impl WheelRailGeometry {
         // ~100 1/m at the gauge corner: 12.5 um for h = 1 mm); margin x4
         let margin = 4.0 * 100.0 * 0.125 * self.scan_step * self.scan_step;
         let (n, _) = self.minima(&fr, wheel, &mut c, margin, skip_above);
-        // merge ripples (see the module doc), keep the deeper (normal penetration)
-        let depth = |v: &Sample| -v.g / (1.0 + v.zr1 * v.zr1).sqrt();
-        let mut kept = [Sample::default(); MAX_CANDIDATES];
-        let mut k = 0;
-        let mut prev_pen = false;
-        for &(v, ridge) in c.iter().take(n) {
-            let pen = v.g < 0.0;
-            // merge a ripple: the ridge between two penetrating minima still penetrates and
-            // rises above the shallower minimum by less than RIPPLE of its depth
-            let shallow = if k > 0 { v.g.max(kept[k - 1].g) } else { 0.0 };
-            if pen && prev_pen && ridge < 0.0 && ridge - shallow < RIPPLE * (-shallow) {
-                if depth(&v) > depth(&kept[k - 1]) {
-                    kept[k - 1] = v;
-                }
-            } else if pen {
-                kept[k] = v;
-                k += 1;
+        let Some((blo, bhi)) = self.band(&fr, wheel) else {
+            return;
+        };
+        // penetration zones on the fixed fine grid s_j = j FINE_STEP (see the module doc)
+        let mut lobes = [(Sample::default(), 0.0f64); MAX_CANDIDATES];
+        let mut nl = 0;
+        let mut zone_hi = f64::NEG_INFINITY;
+        for &(v, _) in c.iter().take(n) {
+            if v.g >= 0.0 || v.s <= zone_hi {
+                continue;
             }
-            prev_pen = pen;
+            let z = self.zone(&fr, wheel, &v, blo, bhi, &mut lobes[nl..]);
+            zone_hi = z.1;
+            nl += z.0;
         }
-        // keep the deepest MAX_CONTACTS, in s order
+        // keep the deepest MAX_CONTACTS by effective penetration, in s order
+        let mut k = nl;
         while k > MAX_CONTACTS {
             let mut worst = 0;
             for i in 1..k {
-                if depth(&kept[i]) < depth(&kept[worst]) {
+                if lobes[i].1 < lobes[worst].1 {
                     worst = i;
                 }
             }
             for i in worst..k - 1 {
-                kept[i] = kept[i + 1];
+                lobes[i] = lobes[i + 1];
             }
             k -= 1;
         }
-        for v in kept.iter().take(k) {
-            out.push(self.contact_point(side, &fr, wheel, v));
+        for (v, eff) in lobes.iter().take(k) {
+            let mut cp = self.contact_point(side, &fr, wheel, v);
+            cp.penetration = *eff;
+            out.push(cp);
         }
+    }
+
+    /// The penetration zone around the penetrating point `s0`: fine samples outwards until the
+    /// gap opens (or the band ends), its lobes refined, the shared penetration of every col
+    /// split between its two lobes (module doc). Writes `(lobe minimum, effective normal
+    /// penetration)` into `out` (lobes with a positive share only) and returns their count
+    /// and the zone's upper end.
+    fn zone(
+        &self,
+        fr: &Frame,
+        wheel: &WheelProfile,
+        cand: &Sample,
+        blo: f64,
+        bhi: f64,
+        out: &mut [(Sample, f64)],
+    ) -> (usize, f64) {
+        let mut buf = [Sample::default(); FINE_MAX];
+        let j0 = (cand.s / FINE_STEP).round() as i64;
+        let (jlo, jhi) = (
+            (blo / FINE_STEP).ceil() as i64,
+            (bhi / FINE_STEP).floor() as i64,
+        );
+        let j0 = j0.clamp(jlo, jhi);
+        // walk left to the first opening sample, then right
+        let mut left = j0;
+        let half = (FINE_MAX / 2) as i64;
+        while left > jlo && j0 - left < half - 1 {
+            let smp = self.sample(fr, wheel, (left - 1) as f64 * FINE_STEP);
+            left -= 1;
+            buf[(left - j0 + half) as usize] = smp;
+            if smp.g >= 0.0 {
+                break;
+            }
+        }
+        buf[half as usize] = self.sample(fr, wheel, j0 as f64 * FINE_STEP);
+        let mut right = j0;
+        while right < jhi && right - j0 < half - 1 {
+            let smp = self.sample(fr, wheel, (right + 1) as f64 * FINE_STEP);
+            right += 1;
+            buf[(right - j0 + half) as usize] = smp;
+            if smp.g >= 0.0 {
+                break;
+            }
+        }
+        let zs = &buf[(left - j0 + half) as usize..=(right - j0 + half) as usize];
+        // lobes: interior local minima of the fine samples, refined; cols between them
+        let mut nl = 0;
+        let mut col = [0.0f64; MAX_CANDIDATES];
+        let mut ridge = f64::NEG_INFINITY;
+        for j in 1..zs.len().saturating_sub(1) {
+            let (a, m, b) = (zs[j - 1], zs[j], zs[j + 1]);
+            if m.g < 0.0 && m.g <= a.g && m.g < b.g && nl < out.len().min(MAX_CANDIDATES) {
+                let v = self.refine(fr, wheel, a, m, b);
+                let depth = -v.g;
+                out[nl] = (v, depth);
+                col[nl] = if nl > 0 { (-ridge).max(0.0) } else { 0.0 };
+                nl += 1;
+                ridge = f64::NEG_INFINITY;
+            }
+            ridge = ridge.max(m.g);
+        }
+        if nl == 0 && !out.is_empty() {
+            // a zone narrower than the fine step: the refined candidate itself
+            out[0] = (*cand, -cand.g);
+            nl = 1;
+        }
+        // split every col's penetration between its two lobes (continuous, symmetric)
+        let mut eff = [0.0f64; MAX_CANDIDATES];
+        for i in 0..nl {
+            eff[i] = out[i].1;
+        }
+        for i in 1..nl {
+            let dc = col[i];
+            let (pa, pb) = (out[i - 1].1, out[i].1);
+            let (da, db) = ((pa - dc).max(0.0), (pb - dc).max(0.0));
+            let (wa, wb) = if da + db > 0.0 {
+                (db / (da + db), da / (da + db))
+            } else {
+                (0.5, 0.5)
+            };
+            eff[i - 1] -= dc * wa;
+            eff[i] -= dc * wb;
+        }
+        let mut k = 0;
+        for i in 0..nl {
+            if eff[i] > 0.0 {
+                out[k] = (out[i].0, eff[i]);
+                k += 1;
+            }
+        }
+        (k, zs[zs.len() - 1].s)
     }
 
     /// Signed minimum normal gap (m) of one wheel, negative = penetration.
@@ -717,7 +842,7 @@ impl WheelRailGeometry {
         let fr = self.frame(side, ws, rail);
         let mut c = [(Sample::default(), 0.0); MAX_CANDIDATES];
         match self.minima(&fr, wheel, &mut c, f64::INFINITY, f64::INFINITY) {
-            (_, Some(g)) => g.g * (-g.zr1).atan().cos(),
+            (_, Some(g)) => g.g,
             _ => f64::INFINITY,
         }
     }
@@ -741,7 +866,7 @@ impl WheelRailGeometry {
                 out[k] = GapMinimum {
                     s_wheel: v.s,
                     s_rail: v.u,
-                    gap: v.g * (-v.zr1).atan().cos(),
+                    gap: v.g,
                 };
                 k += 1;
             }
@@ -773,7 +898,7 @@ impl WheelRailGeometry {
             if v.g.abs() < 1e-12 {
                 return Some((self.contact_point(side, &fr, wheel, &v), p.z - ws.z));
             }
-            p.z -= v.g / k;
+            p.z -= v.gv / k;
         }
         let fr = self.frame(side, &p, rail);
         let (_, g) = self.minima(&fr, wheel, &mut c, f64::INFINITY, f64::INFINITY);
