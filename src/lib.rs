@@ -13,6 +13,7 @@ pub mod fmi2;
 pub mod frame;
 pub mod model_description;
 pub mod params;
+pub mod ride;
 pub mod simulation;
 pub mod track;
 pub mod variables;

@@ -3,6 +3,7 @@
 
 use locotrackwear::frame::Side;
 use locotrackwear::params::Params;
+use locotrackwear::ride::{sperling_index, RideDirection};
 use locotrackwear::simulation::Simulation;
 use std::path::PathBuf;
 
@@ -89,10 +90,13 @@ fn tangent_track_speed_sweep_is_stable_and_indices_rise_with_speed() {
         let mut sim = Simulation::new(p, &resources()).unwrap();
         let mut max_qp: f64 = 0.0;
         let mut max_un: f64 = 0.0;
+        let (mut acc_y, mut acc_z) = (Vec::new(), Vec::new());
         // 150 m of track after the fade-in
         let t = 160.0 / (v / 3.6);
         run(&mut sim, t, |s| {
             if s.outputs().vehicle_position > 15.0 {
+                acc_y.push(s.outputs().carbody_floor_acc_y[0]);
+                acc_z.push(s.outputs().carbody_floor_acc_z[0]);
                 for ws in &s.outputs().wheelset {
                     for w in &ws.wheel {
                         max_qp = max_qp.max(w.derailment_coefficient.abs());
@@ -104,6 +108,20 @@ fn tangent_track_speed_sweep_is_stable_and_indices_rise_with_speed() {
         assert!(max_qp.is_finite() && max_un.is_finite());
         qp.push(max_qp);
         unload.push(max_un);
+        // ride: Sperling index of the floor above bogie 1 (samples every 1 ms) and the largest
+        // floor accelerations; a locomotive rides between about 1.5 and 4.5 (W < 2.75 good)
+        let wz = sperling_index(&acc_z, 1e-3, RideDirection::Vertical).unwrap();
+        let wy = sperling_index(&acc_y, 1e-3, RideDirection::Lateral).unwrap();
+        let amax = |a: &[f64]| a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        println!(
+            "{v} km/h: Sperling vertical {wz:.3}, lateral {wy:.3}; max floor acceleration vertical {:.3} m/s^2, lateral {:.3} m/s^2",
+            amax(&acc_z),
+            amax(&acc_y)
+        );
+        assert!(
+            wz > 0.5 && wz < 5.0 && wy > 0.5 && wy < 5.0,
+            "Sperling {wz} {wy}"
+        );
     }
     println!("speeds {speeds_kmh:?}\n max Q/P {qp:?}\n max unloading {unload:?}");
     // trend: least-squares slope against speed is positive, and the fastest exceeds the slowest
