@@ -85,9 +85,16 @@ def test_r300_leading_outer_wheel_flange_contact(r300_run):
     r = r300_run
     on_arc = r["vehicle.position"] > 60.0
     angle = r["wheelset[1].left.contact_angle"][on_arc]
+    pos = r["wheelset[1].left.contact_position"][on_arc]
+    count = r["wheelset[1].left.contact_count"][on_arc]
     qp = r["wheelset[1].left.derailment_coefficient"][on_arc]
-    # flange contact (contact angle well above the tread's few degrees) and Q/P below Nadal
-    assert np.max(angle) > np.radians(50.0), np.max(angle)
+    # flange contact: the main contact (largest normal force) sits on the flange root beyond
+    # the tread (S1002: tread for s_w < +20 mm, contact angles there a few degrees) at a contact
+    # angle well above the tread's, and the wheel runs in two-point contact (root + 70 deg
+    # flank) on the arc
+    assert np.max(pos) > 0.025, np.max(pos)
+    assert np.max(angle) > np.radians(25.0), np.max(angle)
+    assert np.max(count) >= 2, np.max(count)
     assert np.all(np.isfinite(qp))
     # Q/P against the Nadal limit (2 m sliding mean, EN 14363) is checked by the Rust test
     # r300_leading_outer_wheel_in_flange_contact_below_nadal.
