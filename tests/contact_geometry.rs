@@ -852,3 +852,88 @@ fn normal_contact_is_continuous_across_flange_root_and_flank() {
         );
     }
 }
+
+/// The penetration is a potential-consistent gap: its derivative with respect to a rail
+/// translation is the contact normal `n = (-sigma sin(delta), cos(delta))` and with respect to
+/// a wheelset translation `-n` (envelope theorem for the normal gap; the neglected term is of
+/// order penetration x rail curvature, about 2 % at the 13 mm gauge corner), at 0.1 mm below
+/// the touching height, tread to flange (central differences of 1e-7 m). Only where the
+/// contact is the single lobe of its zone: lobes that share a col exchange penetration as the
+/// pose changes (centred S1002, yawed: d/dy 0.069 against n_y -0.024), see the geometry doc.
+#[test]
+fn penetration_derivative_is_the_contact_normal() {
+    let (g, w) = default_geometry();
+    let mut a = ContactSet::default();
+    let mut b = ContactSet::default();
+    let mut checked = 0;
+    for side in Side::BOTH {
+        let sg = side.sigma();
+        for y in [0.0, 3e-3, 6e-3, 7e-3, 8e-3] {
+            let ws0 = WheelsetPose {
+                y: sg * y,
+                z: 0.0,
+                roll: 0.0,
+                yaw: 2e-3,
+            };
+            let r0 = RailPose::default();
+            let (_, dz) = g.rigid_contact(side, &w, &ws0, &r0).unwrap();
+            let ws = WheelsetPose {
+                z: dz - 1e-4,
+                ..ws0
+            };
+            g.search(side, &w, &ws, &r0, &mut a);
+            if a.count != 1 {
+                continue;
+            }
+            checked += 1;
+            // the main (deepest) contact
+            let c = *a
+                .as_slice()
+                .iter()
+                .max_by(|p, q| p.penetration.total_cmp(&q.penetration))
+                .unwrap();
+            let (sd, cd) = c.angle.sin_cos();
+            let n = [-sg * sd, cd];
+            let eps = 1e-7;
+            let pen_near = |set: &ContactSet| {
+                set.as_slice()
+                    .iter()
+                    .min_by(|p, q| {
+                        (p.s_wheel - c.s_wheel)
+                            .abs()
+                            .total_cmp(&(q.s_wheel - c.s_wheel).abs())
+                    })
+                    .unwrap()
+                    .penetration
+            };
+            for k in 0..2 {
+                let mut d = [0.0; 2];
+                for (j, sgn) in [(0, 1.0), (1, -1.0)] {
+                    let mut rp = r0;
+                    let mut wp = ws;
+                    if k == 0 {
+                        rp.y += sgn * eps;
+                        wp.y += sgn * eps;
+                    } else {
+                        rp.z += sgn * eps;
+                        wp.z += sgn * eps;
+                    }
+                    g.search(side, &w, &ws, &rp, &mut b);
+                    d[0] += sgn * pen_near(&b) / (2.0 * eps);
+                    g.search(side, &w, &wp, &r0, &mut b);
+                    d[1] += sgn * pen_near(&b) / (2.0 * eps);
+                    let _ = j;
+                }
+                assert!(
+                    (d[0] - n[k]).abs() < 0.03 && (d[1] + n[k]).abs() < 0.03,
+                    "{side:?} y {y}: d/d{} rail {} wheelset {} normal {}",
+                    ["y", "z"][k],
+                    d[0],
+                    d[1],
+                    n[k]
+                );
+            }
+        }
+    }
+    assert!(checked >= 6, "only {checked} single-lobe poses");
+}

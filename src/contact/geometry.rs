@@ -42,39 +42,38 @@
 //! conformal zones, where the vertical gap is flat within microns over millimetres and its
 //! minimum wanders, while the normal penetration still peaks where the contact really is; it
 //! also makes the penetration's derivative with respect to a rail or wheelset displacement the
-//! contact normal (checked in the tests).
+//! contact normal (within 2 %, checked in the tests, for a contact that is the only lobe of its
+//! zone; lobes sharing a col, below, exchange penetration and are not potential-consistent).
 //! The search samples `g` over the part of the wheel facing the rail head: `search` every
 //! 2 [`SCAN_STEP`] (2 mm), adding the midpoint of a coarse interval unless the cubic Hermite
 //! interpolant of its ends (values and slopes) stays above [`SKIP_ABOVE`] (0.1 mm: no
 //! penetration can hide there; the Hermite error for the smoothed profiles is below ~30 um);
-//! `min_gap`, `gap_minima` and `rigid_contact` sample every 1 mm. Every interior local minimum
+//! `min_gap`, `gap_minima` and `rigid_contact` sample every grid point. Every interior local minimum
 //! is bracketed by its neighbours and refined to 1e-9 m in
 //! `s_w` by the Illinois (modified regula falsi) method on `g'(s_w)` (parallel tangents up to
 //! the `g z_r' z_r''` term of the projection).
 //!
-//! # Penetration zones and lobes (continuous multi-point contact)
-//! A penetrating coarse minimum only locates a *zone*: the connected range of `s_w` where the
-//! wheel penetrates the rail. The zone is sampled on a fixed grid `s_j = j FINE_STEP`
-//! ([`FINE_STEP`] 0.5 mm, fixed in wheel coordinates so the samples are continuous functions of
-//! the pose), outwards from the minimum until the gap opens. Every interior local minimum of
-//! the fine samples is a *lobe*, refined as above; a zone narrower than the grid is its coarse
-//! minimum. Separate zones (tread and flange, well apart) are separate contacts. Two lobes of
-//! one zone (a conformal flange root and flank, or the ripples of a worn profile) share the
-//! penetration of the col between them, `d_c` (the smallest sampled penetration between
-//! them): with `d_a, d_b` the depths of the lobes above the col and `t = d_b / (d_a + d_b)`,
-//! lobe a keeps `delta_a - d_c t` and lobe b `delta_b - d_c (1 - t)` (*our choice*). This
-//! law is continuous in the pose: when the col opens (`d_c = 0`) both keep their full depth
-//! (two separate contacts), when a lobe flattens into the col (`d_b -> 0`) its share goes to
-//! zero and the other keeps its full depth, and it is symmetric when the two swap depth. Its
-//! cost: a flat col softens the zone, down to `2^-0.5` of the deepest lobe's Hertz force for
-//! two equal lobes over a flat col (centred S1002 wheelset on UIC60 1:40: 0.88). Squared
-//! weights `t^2, (1 - t)^2` (which never soften) were tried and discarded: they raise the
-//! shallow lobe's share by `1 + 2 d_c / (d_a + d_b)` per unit depth, a stiff, strongly
-//! direction-changing law, and the R300 run with irregularities went unstable (0..521 kN).
-//! Picking one
-//! minimum per connected zone (the first implementation//! minimum per connected zone (the first implementation merged minima whose ridge rose less
-//! than 25 % above the shallower one and kept the deeper) made the
-//! contact point jump between the S1002 flange root (about 32 deg) and flank (70 deg) of the
+//! # Lobes of a penetration zone (continuous multi-point contact)
+//! The scan grid is fixed in wheel coordinates, `s_j = j SCAN_STEP`, so every sample is a
+//! continuous function of the pose, and inside a penetration zone every grid point is sampled
+//! (the Hermite skip only applies where the gap stays above 0.1 mm). Every penetrating local
+//! minimum is a *lobe* and a contact: separate zones (tread and flange, well apart) give
+//! separate contacts, and two lobes of one connected zone (a conformal flange root and flank,
+//! or the ripples of a worn profile) share the penetration of the col between them, `d_c` (the
+//! smallest sampled penetration between them): with `d_a, d_b` the depths of the lobes above
+//! the col and `t = d_b / (d_a + d_b)`, lobe a keeps `delta_a - d_c t` and lobe b
+//! `delta_b - d_c (1 - t)` (*our choice*). This law is continuous in the pose: when the col
+//! opens (`d_c = 0`) both keep their full depth (two separate contacts), when a lobe flattens
+//! into the col (`d_b -> 0`) its share goes to zero and the other keeps its full depth, and it
+//! is symmetric when the two swap depth. Its cost: a flat col softens the zone, down to
+//! `2^-0.5` of the deepest lobe's Hertz force for two equal lobes over a flat col (centred
+//! S1002 wheelset on UIC60 1:40: 0.89). Squared weights `t^2, (1 - t)^2` (which never soften)
+//! were tried and discarded: they raise the shallow lobe's share by `1 + 2 d_c / (d_a + d_b)`
+//! per unit depth, a stiff, strongly direction-changing law, and the R300 run with
+//! irregularities went unstable (0..521 kN). A separate 0.5 mm sampling of each zone was tried
+//! too: the same wheel loads, at twice the search cost. Picking one minimum per connected
+//! zone (the first implementation merged minima whose ridge rose less than 25 % above the
+//! shallower one and kept the deeper) made the contact point jump between the S1002 flange root (about 32 deg) and flank (70 deg) of the
 //! UIC60 1:40 gauge corner: on the R300 arc the leading outer wheel load then oscillated
 //! 57..186 kN at about 1.4 kHz on flexible track (the rail's local torsion on the contact
 //! stiffness) where the lobe split gives 122..127 kN (rigid track 122..127 kN).
@@ -103,10 +102,6 @@ use serde::{Deserialize, Serialize};
 
 /// Scan step of the gap along `s_w` (m).
 pub const SCAN_STEP: f64 = 1.0e-3;
-/// Fixed fine grid of the penetration zones (m), see the module doc.
-pub const FINE_STEP: f64 = 0.5e-3;
-/// Most fine samples of one zone.
-const FINE_MAX: usize = 192;
 /// `search` samples the scan midpoints only where the cubic Hermite estimate of the gap
 /// between the 2 mm coarse samples comes below this (m); see the module doc.
 pub const SKIP_ABOVE: f64 = 0.1e-3;
@@ -576,15 +571,14 @@ impl WheelRailGeometry {
         let Some((lo, hi)) = self.band(fr, wheel) else {
             return (0, None);
         };
-        // coarse samples every 2 h; the midpoint of a coarse interval is sampled unless the
-        // cubic Hermite interpolant of the ends (values and slopes) stays above `skip_above`
+        // samples on the grid s_j = j h fixed in wheel coordinates (plus the band ends); coarse:
+        // even j, the odd point between two even ones only where the cubic Hermite
+        // interpolant of their values and slopes comes below `skip_above`
         let coarse = !skip_above.is_infinite();
-        let mut n = ((hi - lo) / self.scan_step).ceil() as usize;
-        if coarse && n % 2 == 1 {
-            n += 1;
-        }
-        let h = (hi - lo) / n as f64;
-        let stride = if coarse { 2 } else { 1 };
+        let h = self.scan_step;
+        let eps = 1e-9;
+        let j_lo = ((lo + eps) / h).ceil() as i64;
+        let j_hi = ((hi - eps) / h).floor() as i64;
         let mut st = Stream {
             count: 0,
             p0: None,
@@ -592,13 +586,29 @@ impl WheelRailGeometry {
             ridge: f64::NEG_INFINITY,
             global: None,
         };
-        let mut prev = self.sample(fr, wheel, lo);
-        st.push(self, fr, wheel, cands, refine_below, prev);
-        let mut i = stride;
-        while i <= n {
-            let s = if i >= n { hi } else { lo + i as f64 * h };
-            let next = self.sample(fr, wheel, s);
-            if coarse {
+        st.push(
+            self,
+            fr,
+            wheel,
+            cands,
+            refine_below,
+            self.sample(fr, wheel, lo),
+        );
+        let mut prev_even: Option<Sample> = None;
+        let mut j = j_lo;
+        while j <= j_hi {
+            let even = j.rem_euclid(2) == 0;
+            if !coarse || !even {
+                if !coarse || j == j_lo || j == j_hi {
+                    // every point (full scan), or an odd point next to a band end
+                    let v = self.sample(fr, wheel, j as f64 * h);
+                    st.push(self, fr, wheel, cands, refine_below, v);
+                }
+                j += 1;
+                continue;
+            }
+            let next = self.sample(fr, wheel, j as f64 * h);
+            if let Some(prev) = prev_even {
                 let len = next.s - prev.s;
                 let (g0, g1, d0, d1) = (prev.g, next.g, prev.f * len, next.f * len);
                 let mut est = g0.min(g1);
@@ -611,18 +621,40 @@ impl WheelRailGeometry {
                     est = est.min(v);
                 }
                 if est < skip_above {
-                    let mid = self.sample(fr, wheel, 0.5 * (prev.s + next.s));
+                    let mid = self.sample(fr, wheel, (j - 1) as f64 * h);
                     st.push(self, fr, wheel, cands, refine_below, mid);
                 }
             }
             st.push(self, fr, wheel, cands, refine_below, next);
-            prev = next;
-            i += stride;
+            prev_even = Some(next);
+            j += 1;
         }
+        st.push(
+            self,
+            fr,
+            wheel,
+            cands,
+            refine_below,
+            self.sample(fr, wheel, hi),
+        );
         (st.count, st.global)
     }
 
-    /// Smallest gap along the rail-frame vertical (m), boundaries included (internal).
+    /// The sample of smallest normal gap of one wheel, band ends included (internal).
+    fn smallest_gap(
+        &self,
+        side: Side,
+        wheel: &WheelProfile,
+        ws: &WheelsetPose,
+        rail: &RailPose,
+    ) -> Option<Sample> {
+        let fr = self.frame(side, ws, rail);
+        let mut c = [(Sample::default(), 0.0); MAX_CANDIDATES];
+        self.minima(&fr, wheel, &mut c, f64::INFINITY, f64::INFINITY)
+            .1
+    }
+
+    /// Vertical gap (m) at the point of smallest normal gap (zero exactly when that is zero).
     fn min_vertical_gap(
         &self,
         side: Side,
@@ -630,12 +662,8 @@ impl WheelRailGeometry {
         ws: &WheelsetPose,
         rail: &RailPose,
     ) -> f64 {
-        let fr = self.frame(side, ws, rail);
-        let mut c = [(Sample::default(), 0.0); MAX_CANDIDATES];
-        match self.minima(&fr, wheel, &mut c, f64::INFINITY, f64::INFINITY) {
-            (_, Some(g)) => g.gv,
-            _ => f64::INFINITY,
-        }
+        self.smallest_gap(side, wheel, ws, rail)
+            .map_or(f64::INFINITY, |g| g.gv)
     }
 
     fn contact_point(
@@ -704,23 +732,34 @@ impl WheelRailGeometry {
         // ~100 1/m at the gauge corner: 12.5 um for h = 1 mm); margin x4
         let margin = 4.0 * 100.0 * 0.125 * self.scan_step * self.scan_step;
         let (n, _) = self.minima(&fr, wheel, &mut c, margin, skip_above);
-        let Some((blo, bhi)) = self.band(&fr, wheel) else {
-            return;
-        };
-        // penetration zones on the fixed fine grid s_j = j FINE_STEP (see the module doc)
+        // lobes: the penetrating minima; every penetrating col between two of them is shared
+        // (see the module doc)
         let mut lobes = [(Sample::default(), 0.0f64); MAX_CANDIDATES];
-        let mut nl = 0;
-        let mut zone_hi = f64::NEG_INFINITY;
-        for &(v, _) in c.iter().take(n) {
-            if v.g >= 0.0 || v.s <= zone_hi {
-                continue;
+        for i in 0..n {
+            lobes[i] = (c[i].0, (-c[i].0.g).max(0.0));
+        }
+        for i in 1..n {
+            let (pa, pb) = (-c[i - 1].0.g, -c[i].0.g);
+            let dc = -c[i].1;
+            if pa > 0.0 && pb > 0.0 && dc > 0.0 {
+                let (da, db) = ((pa - dc).max(0.0), (pb - dc).max(0.0));
+                let (wa, wb) = if da + db > 0.0 {
+                    (db / (da + db), da / (da + db))
+                } else {
+                    (0.5, 0.5)
+                };
+                lobes[i - 1].1 -= dc * wa;
+                lobes[i].1 -= dc * wb;
             }
-            let z = self.zone(&fr, wheel, &v, blo, bhi, &mut lobes[nl..]);
-            zone_hi = z.1;
-            nl += z.0;
+        }
+        let mut k = 0;
+        for i in 0..n {
+            if lobes[i].1 > 0.0 {
+                lobes[k] = lobes[i];
+                k += 1;
+            }
         }
         // keep the deepest MAX_CONTACTS by effective penetration, in s order
-        let mut k = nl;
         while k > MAX_CONTACTS {
             let mut worst = 0;
             for i in 1..k {
@@ -740,97 +779,6 @@ impl WheelRailGeometry {
         }
     }
 
-    /// The penetration zone around the penetrating point `s0`: fine samples outwards until the
-    /// gap opens (or the band ends), its lobes refined, the shared penetration of every col
-    /// split between its two lobes (module doc). Writes `(lobe minimum, effective normal
-    /// penetration)` into `out` (lobes with a positive share only) and returns their count
-    /// and the zone's upper end.
-    fn zone(
-        &self,
-        fr: &Frame,
-        wheel: &WheelProfile,
-        cand: &Sample,
-        blo: f64,
-        bhi: f64,
-        out: &mut [(Sample, f64)],
-    ) -> (usize, f64) {
-        let mut buf = [Sample::default(); FINE_MAX];
-        let j0 = (cand.s / FINE_STEP).round() as i64;
-        let (jlo, jhi) = (
-            (blo / FINE_STEP).ceil() as i64,
-            (bhi / FINE_STEP).floor() as i64,
-        );
-        let j0 = j0.clamp(jlo, jhi);
-        // walk left to the first opening sample, then right
-        let mut left = j0;
-        let half = (FINE_MAX / 2) as i64;
-        while left > jlo && j0 - left < half - 1 {
-            let smp = self.sample(fr, wheel, (left - 1) as f64 * FINE_STEP);
-            left -= 1;
-            buf[(left - j0 + half) as usize] = smp;
-            if smp.g >= 0.0 {
-                break;
-            }
-        }
-        buf[half as usize] = self.sample(fr, wheel, j0 as f64 * FINE_STEP);
-        let mut right = j0;
-        while right < jhi && right - j0 < half - 1 {
-            let smp = self.sample(fr, wheel, (right + 1) as f64 * FINE_STEP);
-            right += 1;
-            buf[(right - j0 + half) as usize] = smp;
-            if smp.g >= 0.0 {
-                break;
-            }
-        }
-        let zs = &buf[(left - j0 + half) as usize..=(right - j0 + half) as usize];
-        // lobes: interior local minima of the fine samples, refined; cols between them
-        let mut nl = 0;
-        let mut col = [0.0f64; MAX_CANDIDATES];
-        let mut ridge = f64::NEG_INFINITY;
-        for j in 1..zs.len().saturating_sub(1) {
-            let (a, m, b) = (zs[j - 1], zs[j], zs[j + 1]);
-            if m.g < 0.0 && m.g <= a.g && m.g < b.g && nl < out.len().min(MAX_CANDIDATES) {
-                let v = self.refine(fr, wheel, a, m, b);
-                let depth = -v.g;
-                out[nl] = (v, depth);
-                col[nl] = if nl > 0 { (-ridge).max(0.0) } else { 0.0 };
-                nl += 1;
-                ridge = f64::NEG_INFINITY;
-            }
-            ridge = ridge.max(m.g);
-        }
-        if nl == 0 && !out.is_empty() {
-            // a zone narrower than the fine step: the refined candidate itself
-            out[0] = (*cand, -cand.g);
-            nl = 1;
-        }
-        // split every col's penetration between its two lobes (continuous, symmetric)
-        let mut eff = [0.0f64; MAX_CANDIDATES];
-        for i in 0..nl {
-            eff[i] = out[i].1;
-        }
-        for i in 1..nl {
-            let dc = col[i];
-            let (pa, pb) = (out[i - 1].1, out[i].1);
-            let (da, db) = ((pa - dc).max(0.0), (pb - dc).max(0.0));
-            let (wa, wb) = if da + db > 0.0 {
-                (db / (da + db), da / (da + db))
-            } else {
-                (0.5, 0.5)
-            };
-            eff[i - 1] -= dc * wa;
-            eff[i] -= dc * wb;
-        }
-        let mut k = 0;
-        for i in 0..nl {
-            if eff[i] > 0.0 {
-                out[k] = (out[i].0, eff[i]);
-                k += 1;
-            }
-        }
-        (k, zs[zs.len() - 1].s)
-    }
-
     /// Signed minimum normal gap (m) of one wheel, negative = penetration.
     pub fn min_gap(
         &self,
@@ -839,12 +787,8 @@ impl WheelRailGeometry {
         ws: &WheelsetPose,
         rail: &RailPose,
     ) -> f64 {
-        let fr = self.frame(side, ws, rail);
-        let mut c = [(Sample::default(), 0.0); MAX_CANDIDATES];
-        match self.minima(&fr, wheel, &mut c, f64::INFINITY, f64::INFINITY) {
-            (_, Some(g)) => g.g,
-            _ => f64::INFINITY,
-        }
+        self.smallest_gap(side, wheel, ws, rail)
+            .map_or(f64::INFINITY, |g| g.g)
     }
 
     /// Every interior local minimum of the gap (touching or not), in `s_w` order, refined;
