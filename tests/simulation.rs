@@ -369,3 +369,77 @@ fn balanced_cant_lateral_forces_on_the_two_rails_balance() {
         "left {fl} N, right {fr} N do not balance"
     );
 }
+
+/// Leading left wheel load and wheelset lateral displacement every 1 ms over 1.5 s of tangent
+/// track with irregularities, with every support stiffness of the flexible track (fasteners,
+/// ballast, subgrade, lateral ballast resistance) scaled by `stiffer` (None: rigid track).
+fn tangent_series(stiffer: Option<f64>) -> (Vec<f64>, Vec<f64>) {
+    let mut p = Params::default();
+    straight(&mut p);
+    p.wear.enabled = false;
+    match stiffer {
+        None => p.track.flexible = false,
+        Some(f) => {
+            let t = &mut p.track;
+            t.k_pv *= f;
+            t.k_ph *= f;
+            t.e_b *= f;
+            t.e_f *= f;
+            t.k_bh *= f;
+            t.k_w *= f;
+        }
+    }
+    let mut sim = Simulation::new(p, &resources()).unwrap();
+    let (mut load, mut y) = (Vec::new(), Vec::new());
+    run(&mut sim, 1.5, |s| {
+        load.push(s.outputs().wheelset[0].wheel[0].p);
+        y.push(s.outputs().wheelset[0].y);
+    });
+    (load, y)
+}
+
+/// A stiffer flexible track converges to the rigid-track result (07-validation): with every
+/// support stiffness x10 the difference to rigid track of the wheelset's lateral motion and of
+/// the wheel load below ~40 Hz (25 ms moving mean) shrinks by more than half. The wheel load
+/// above that keeps a ~2 kN rms difference (measured: 2095 N at x1, 2055 N at x10), which
+/// stiffer supports do not remove: our reading is that the rail's own mass and its bending
+/// between the sleepers stay in the contact loop (not separated by a run); x100 is beyond the
+/// explicit coupling's stable step at 5e-5 s.
+#[test]
+fn stiffer_flexible_track_converges_to_rigid_track() {
+    let (p_rigid, y_rigid) = tangent_series(None);
+    let skip = 300; // the first 0.3 s: irregularity fade-in
+    let rms = |a: &[f64], b: &[f64]| {
+        let d: Vec<f64> = a.iter().zip(b).skip(skip).map(|(x, y)| x - y).collect();
+        (d.iter().map(|v| v * v).sum::<f64>() / d.len() as f64).sqrt()
+    };
+    let lowpass = |a: &[f64]| -> Vec<f64> {
+        let w = 25;
+        (0..a.len())
+            .map(|i| {
+                let lo = i.saturating_sub(w / 2);
+                let hi = (i + w / 2 + 1).min(a.len());
+                a[lo..hi].iter().sum::<f64>() / (hi - lo) as f64
+            })
+            .collect()
+    };
+    let lp_rigid = lowpass(&p_rigid);
+    let mut res = Vec::new();
+    for f in [1.0, 10.0] {
+        let (p, y) = tangent_series(Some(f));
+        let r = (
+            rms(&y, &y_rigid),
+            rms(&lowpass(&p), &lp_rigid),
+            rms(&p, &p_rigid),
+        );
+        println!(
+            "supports x{f}: rms difference to rigid: wheelset y {:.4} mm, wheel load (25 ms mean) {:.0} N, wheel load {:.0} N",
+            r.0 * 1e3,
+            r.1,
+            r.2
+        );
+        res.push(r);
+    }
+    assert!(res[1].0 < 0.5 * res[0].0, "lateral: {res:?}");
+    assert!(res[1].1 < 0.5 * res[0].1, "wheel load: {res:?}");
+}
