@@ -8,6 +8,8 @@
 #   make bench -> cargo bench --bench simulation
 #   make study -> runs the default case through the Rust API and writes results/study/
 #                 (outputs.csv and the final worn profile of every wheel)
+#   make cases -> runs the spec's study cases (Tables 3/4, R300 with a 200 m arc, tangent
+#                 sweep) and writes results/cases/summary.csv (hours: 48 runs)
 #
 # The Python virtual environment .venv (fmpy, numpy, scipy, matplotlib, pytest; pinned in
 # python_tests/requirements.txt) is created on demand; it is used only by tests and plots.
@@ -19,7 +21,7 @@ VPY     := $(VENV)/bin/python
 FMU     := target/fmu/LocoTrackWear.fmu
 RUN_ARGS ?=
 
-.PHONY: all fmu xml run study test test-rust test-python venv bench clean
+.PHONY: all fmu xml run study cases test test-rust test-python venv bench clean
 
 all: fmu
 
@@ -35,6 +37,9 @@ run: fmu venv
 
 study:
 	$(CARGO) run --release -p fmu_build -- study --out results/study $(STUDY_ARGS)
+
+cases:
+	$(CARGO) run --release -p fmu_build -- cases --out results/cases $(CASES_ARGS)
 
 venv: $(VENV)/.installed
 

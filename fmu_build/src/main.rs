@@ -14,6 +14,7 @@
 //!   writes every output every N steps to the CSV (default `results/default_run.csv`, full
 //!   default stop time = layout length / speed, H = 0.001 s, N = 10).
 
+mod cases;
 mod study;
 
 use locotrackwear::fmi2::types::*;
@@ -25,7 +26,7 @@ use std::io::{BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-const USAGE: &str = "usage: fmu_build <xml | fmu | run [--fmu PATH] [--stop-time T] [--step H] [--every N] [--out CSV] | study [--stop-time T] [--rigid] [--fixed] [--mileage-factor F] [--out DIR]>";
+const USAGE: &str = "usage: fmu_build <xml | fmu | run [--fmu PATH] [--stop-time T] [--step H] [--every N] [--out CSV] | study [--stop-time T] [--rigid] [--fixed] [--mileage-factor F] [--out DIR] | cases [--list] [--only ID,...] [--length-scale F] [--out DIR]>";
 
 /// The profile directory shipped in the FMU's resources.
 fn resources_dir() -> PathBuf {
@@ -452,6 +453,7 @@ fn main() -> ExitCode {
         Some("fmu") => build_fmu().map(|_| ()),
         Some("run") => run(&args[1..]),
         Some("study") => study::study(&args[1..], &resources_dir()),
+        Some("cases") => cases::cases(&args[1..], &resources_dir()),
         _ => Err(USAGE.to_string()),
     };
     match r {
