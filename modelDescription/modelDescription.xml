@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{e09fd51b-9232-5730-d767-6c9fd7007841}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{02acf821-c95d-955e-59ea-1a8e66c140ed}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LocoTrackWear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -631,7 +631,7 @@
     </ScalarVariable>
     <!-- index 137 -->
     <ScalarVariable name="solver.step" valueReference="136" description="Internal integration step h" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-7" max="0.01" start="5e-5"/>
+      <Real unit="s" min="1e-7" max="0.01" start="2.5e-5"/>
     </ScalarVariable>
     <!-- index 138 -->
     <ScalarVariable name="solver.psi" valueReference="137" description="Zhai&apos;s integration parameter psi" causality="parameter" variability="fixed" initial="exact">

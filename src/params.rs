@@ -469,11 +469,14 @@ impl Default for WearParams {
 /// Solver parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SolverParams {
-    /// Internal integration step h (s). Default 5e-5 s: in flange contact on the flexible
-    /// track (R300 arc, irregularities) the leading outer wheel load at h = 1e-4 s reaches
-    /// 0..336 kN (numerically polluted), at 5e-5 s 50..232 kN and at 2.5e-5 s 50..215 kN
-    /// (measured in the coupled run); 5e-5 s is the largest step within ~10 % of the 2.5e-5 s
-    /// result. Tangent track and tread contact are stable and accurate at 1e-4 s.
+    /// Internal integration step h (s). Default 2.5e-5 s, set by flange contact with a worn
+    /// flange root on flexible track (the default R300 case, `per_revolution`, 53..58 s: end
+    /// of the arc and exit transition, leading outer wheel): at 5e-5 s the contact alternates
+    /// between root and flank (max Q 215 kN, Q/P 1.86, P 52..184 kN), at 2.5e-5 s max Q
+    /// 96.9 kN, Q/P 0.90, P 93.16..135.74 kN, at 1.25e-5 s 97.9 kN, 0.88, 93.21..135.75 kN
+    /// (converged). With the new profile 5e-5 s is converged on the arc (wheel-load range
+    /// within 0.01 % of 2.5e-5 s) and 1e-4 s is not. Rigid track (R300 with irregularities:
+    /// 1e-4 s within 1.4 % of 5e-5 s) and tangent track are accurate at 1e-4 s.
     pub step: f64,
     /// Zhai's parameters.
     pub psi: f64,
@@ -483,7 +486,7 @@ pub struct SolverParams {
 impl Default for SolverParams {
     fn default() -> Self {
         Self {
-            step: 5e-5,
+            step: 2.5e-5,
             psi: 0.5,
             phi: 0.5,
         }
