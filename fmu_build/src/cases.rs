@@ -199,10 +199,7 @@ pub fn cases(args: &[String], resources: &Path) -> Result<(), String> {
     let mut out = PathBuf::from("results/cases");
     let mut list = false;
     let mut i = 0;
-    let value = |i: usize| -> Result<&String, String> {
-        args.get(i + 1)
-            .ok_or_else(|| format!("{} needs a value", args[i]))
-    };
+    let value = |i: usize| crate::option_value(args, i);
     while i < args.len() {
         match args[i].as_str() {
             "--only" => {

@@ -238,6 +238,12 @@ type DoStepFn = unsafe extern "C" fn(Fmi2Component, f64, f64, Fmi2Boolean) -> Fm
 type GetRealFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut f64) -> Fmi2Status;
 type GetIntFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut i32) -> Fmi2Status;
 
+/// The value following option `args[i]` (subcommand option parsing).
+pub(crate) fn option_value(args: &[String], i: usize) -> Result<&String, String> {
+    args.get(i + 1)
+        .ok_or_else(|| format!("{} needs a value", args[i]))
+}
+
 struct RunOpts {
     fmu: PathBuf,
     stop_time: f64,

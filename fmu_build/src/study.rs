@@ -19,10 +19,7 @@ pub fn study(args: &[String], resources: &Path) -> Result<(), String> {
     let mut stop = p.layout.total_length() / p.vehicle.speed;
     let mut out = PathBuf::from("results/study");
     let mut i = 0;
-    let value = |i: usize| -> Result<&String, String> {
-        args.get(i + 1)
-            .ok_or_else(|| format!("{} needs a value", args[i]))
-    };
+    let value = |i: usize| crate::option_value(args, i);
     while i < args.len() {
         match args[i].as_str() {
             "--stop-time" => {
