@@ -1,13 +1,16 @@
 //! Benchmark of the coupled simulation (run with `cargo bench --bench simulation`).
 //!
-//! Reports, for the default study case (R300, flexible track, online wear, irregularities):
-//! the real-time factor (simulated seconds per wall-clock second, one core), the same for rigid
-//! track and with wear off, the time per internal step split into contact search, FASTSIM +
-//! wear, track and vehicle, and how the cost grows with the number of rail modes, the window
-//! length and the FASTSIM grid (as ratios to the default). Set `LTW_BENCH_SECONDS` to change
-//! the simulated time per case (default 1 s, started after 1 s of running in).
+//! Reports, for the default study case (R300, flexible track, online wear, irregularities) at
+//! its default settings (implicit wheel/rail coupling): the real-time factor (simulated seconds
+//! per wall-clock second, one core), the same for rigid track with online wear, both side by
+//! side with the explicit coupling at its converged step (2.5e-5 s) measured in the same run
+//! (speed-up ratios), the time per internal step split into contact search, FASTSIM + wear,
+//! the implicit coupling solve, track and vehicle, and how the cost grows with the number of
+//! rail modes, the window length and the FASTSIM grid (as ratios to the default). Set
+//! `LTW_BENCH_SECONDS` to change the simulated time per case (default 1 s, after 0.2 s of
+//! running in).
 
-use locotrackwear::params::Params;
+use locotrackwear::params::{Params, COUPLING_EXPLICIT};
 use locotrackwear::simulation::Simulation;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -16,10 +19,13 @@ fn resources() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu_build/resources")
 }
 
+/// Step at which the explicit coupling is converged in flange contact on flexible track.
+const EXPLICIT_CONVERGED_STEP: f64 = 2.5e-5;
+
 struct Result {
     rtf: f64,
     us_per_step: f64,
-    parts: [f64; 4],
+    parts: [f64; 5],
 }
 
 fn run(label: &str, p: Params, seconds: f64) -> Result {
@@ -44,13 +50,14 @@ fn run(label: &str, p: Params, seconds: f64) -> Result {
         parts: [
             us(tm.contact_search),
             us(tm.fastsim_wear),
+            us(tm.coupling_solve),
             us(tm.track),
             us(tm.vehicle),
         ],
     };
     println!(
-        "{label:<44} RTF {:7.2}  {:8.2} us/step  [search {:6.2} | fastsim+wear {:6.2} | track {:6.2} | vehicle {:6.2}] us",
-        r.rtf, r.us_per_step, r.parts[0], r.parts[1], r.parts[2], r.parts[3]
+        "{label:<44} RTF {:7.2}  {:8.2} us/step  [search {:6.2} | fastsim+wear {:6.2} | coupling {:5.2} | track {:6.2} | vehicle {:5.2}] us",
+        r.rtf, r.us_per_step, r.parts[0], r.parts[1], r.parts[2], r.parts[3], r.parts[4]
     );
     r
 }
@@ -70,6 +77,18 @@ fn main() {
     let mut p = base.clone();
     p.wear.enabled = false;
     let nowear = run("flexible track, wear off", p, seconds);
+    let mut p = base.clone();
+    p.solver.coupling = COUPLING_EXPLICIT;
+    p.solver.step = EXPLICIT_CONVERGED_STEP;
+    let def_ex = run("default case, explicit, h = 2.5e-5 s", p.clone(), seconds);
+    p.track.flexible = false;
+    let rigid_ex = run("rigid track, explicit, h = 2.5e-5 s", p, seconds);
+    println!(
+        "speed-up of the default settings over the explicit coupling at its converged step: \
+         flexible {:.2}x, rigid {:.2}x",
+        def.rtf / def_ex.rtf,
+        rigid.rtf / rigid_ex.rtf
+    );
     println!(
         "ratios to default: rigid {:.2}x faster, wear off {:.2}x faster",
         rigid.rtf / def.rtf,

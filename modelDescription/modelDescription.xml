@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{02acf821-c95d-955e-59ea-1a8e66c140ed}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{3ca3ca4d-2e0e-3f5c-c01c-79a5aa15363f}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LocoTrackWear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -5572,6 +5572,10 @@
     <!-- index 1372 -->
     <ScalarVariable name="wear.grid[116]" valueReference="1371" description="Wheel profile coordinate s_w of wear output grid point k (1 mm spacing)" causality="output" variability="constant" initial="exact">
       <Real unit="m" displayUnit="mm" start="0.05500000000000001"/>
+    </ScalarVariable>
+    <!-- index 1373 -->
+    <ScalarVariable name="solver.coupling" valueReference="1372" description="Wheel/rail coupling: 0 explicit (reference), 1 implicit normal contact with the rail compliance of the step" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

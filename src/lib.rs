@@ -9,6 +9,7 @@
 //! [`simulation::Simulation`] is the plain Rust API; `fmi2` is the thin C-ABI shell over it.
 
 pub mod contact;
+pub mod coupling;
 pub mod fmi2;
 pub mod frame;
 pub mod model_description;

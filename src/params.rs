@@ -481,6 +481,32 @@ pub struct SolverParams {
     /// Zhai's parameters.
     pub psi: f64,
     pub phi: f64,
+    /// Wheel/rail coupling: [`COUPLING_EXPLICIT`] (the rail sees the contact forces of the
+    /// last steps, extrapolated) or [`COUPLING_IMPLICIT`] (the normal contact is solved
+    /// together with the rail's response over the step; `crate::coupling`).
+    pub coupling: i32,
+}
+
+/// `solver.coupling`: explicit wheel/rail coupling (the reference scheme).
+pub const COUPLING_EXPLICIT: i32 = 0;
+/// `solver.coupling`: implicit wheel/rail coupling (the default).
+pub const COUPLING_IMPLICIT: i32 = 1;
+
+/// Name of a `solver.coupling` value (`explicit`, `implicit`).
+pub fn coupling_name(c: i32) -> &'static str {
+    match c {
+        COUPLING_EXPLICIT => "explicit",
+        _ => "implicit",
+    }
+}
+
+/// The `solver.coupling` value of a name (`explicit`, `implicit`).
+pub fn coupling_from_name(name: &str) -> Option<i32> {
+    match name {
+        "explicit" => Some(COUPLING_EXPLICIT),
+        "implicit" => Some(COUPLING_IMPLICIT),
+        _ => None,
+    }
 }
 
 impl Default for SolverParams {
@@ -489,6 +515,7 @@ impl Default for SolverParams {
             step: 2.5e-5,
             psi: 0.5,
             phi: 0.5,
+            coupling: COUPLING_EXPLICIT,
         }
     }
 }

@@ -1,19 +1,16 @@
 //! The coupled locomotive / track / contact / wear simulation: the plain Rust API that the FMI
 //! layer wraps and that tests use directly.
 //!
-//! # The coupled step (every internal step h, `05-solver.md`)
+//! # The coupled step (every internal step h, `docs/solver.md`)
 //! 1. Zhai prediction of every vehicle DOF and damper state to t(n+1) ([`crate::zhai`]); the
 //!    track predicts its own state ([`Track::predict`]; the flexible track integrates the linear
 //!    rail modes exactly per mode, see `track::flexible`).
-//! 2. For each wheel: elastic rail motion at the wheel from the track plus the irregularities
-//!    (a rigid shift of the rail section).
-//! 3. Contact search on the current wheel and rail profiles (every contact point of the wheel).
-//! 4. Hertz normal force (Zhai's G), ellipse semi-axes, creepages from wheel and rail velocities.
-//! 5. FASTSIM on each patch: creep forces and the per-cell traction and slip.
-//! 6. Wear increment from those same cells (online).
-//! 7. Forces on the wheelsets and (equal and opposite) on the rails; suspension forces and the
-//!    accelerations A(n+1).
-//! 8. After the step, per wheel: rotation bookkeeping; once per revolution (strategy
+//! 2. The wheel/rail coupling ([`crate::coupling`]): per wheel the rail pose, the contact
+//!    search, the normal forces (explicitly from the searched penetration, or implicitly with
+//!    the rails' point compliance of the step), creepages, FASTSIM and the online wear
+//!    increment; it returns the wheelset loads and the rail loads.
+//! 3. The rail loads into the track; suspension forces and the accelerations A(n+1).
+//! 4. After the step, per wheel: rotation bookkeeping; once per revolution (strategy
 //!    `per_revolution`) the wear of that revolution is filtered, smoothed and removed from the
 //!    wheel's profile, which the contact search uses from the next step on.
 //!
@@ -36,30 +33,6 @@
 //! equilibrium is computed on the smooth design geometry and the run starts without a
 //! settling transient.
 //!
-//! # Rail velocity in the creepages (named simplification)
-//! On flexible track the creepages use the rail's velocity at the contact (`03-contact.md`).
-//! Coupled explicitly, the creep force acts as a very stiff damper on the rail: with the
-//! lateral creep coefficient `G a b C22 / V` ~ 5.5e5 N s/m and the rail's local modal mass at a
-//! point `m_r l_r / (2 N)` ~ 12 kg (N = 100 modes), the loop gain per step
-//! `(1 + phi) h c / m` is about 7 at h = 1e-4 s, far beyond explicit stability (< 1). The rail
-//! velocities entering the creepages are therefore passed through a first-order low-pass
-//! filter with cut-off [`RAIL_VELOCITY_CUTOFF`] (150 Hz): the rail motion of vehicle dynamics
-//! (below ~100 Hz) enters the creepages, the creep damping of the rail's high-frequency local
-//! modes does not. The rail displacements (normal contact, geometry) are not filtered. The
-//! filter states are part of the simulation state.
-//!
-//! # Contact damping (named addition)
-//! Zhai's model has no damping in the normal contact. Here the normal force is
-//! `max(0, P_Hertz - c_n v_n)` with `v_n` the normal relative velocity (creepage kinematics,
-//! filtered rail velocity) and `c_n = contact.normal_damping` (default 1e5 N s/m *(assumed)*,
-//! about 3 % of critical for the unsprung mass on the Hertz spring). Without it the leading
-//! wheelset in flange-root contact on the R300 arc (rigid track, no irregularities) develops a
-//! growing vertical oscillation near 140 Hz (wheel loads 0..500 kN), at h = 1e-4 s and
-//! equally at h = 2e-5 s (so it is not an integration artefact): the contact point jumps
-//! between the nearly conformal flange root and flank zones, and the undamped Hertz springs do
-//! not dissipate what those jumps inject. With c_n = 1e5 N s/m the wheel load stays within
-//! about +-6 % of its mean on the arc. Set `contact.normal_damping = 0` for the undamped model.
-//!
 //! # Output conventions
 //! - `P`: vertical force of the wheel on the rail (track z, positive down on the rail, N);
 //!   `Q`: lateral force of the wheel on the rail, positive towards the field side of that rail
@@ -69,27 +42,24 @@
 //! - car body floor accelerations: at the floor above each bogie pivot, floor height
 //!   [`FLOOR_HEIGHT`] above rail top, relative to the track frame.
 
-use crate::contact::creepage::{creepages_and_normal_velocity, Creepage, WheelsetKinematics};
-use crate::contact::fastsim::Fastsim;
 use crate::contact::geometry::WheelRailGeometry;
-use crate::contact::hertz;
 use crate::contact::profile::{RailProfile, WheelProfile};
-use crate::contact::{ContactPoint, ContactSet, RailPose, WheelsetPose, MAX_CONTACTS};
+use crate::coupling::{wheel_index, VehicleState, WheelRail};
+pub use crate::coupling::{
+    ContactResult, StepTimings, WheelContact, IRREGULARITY_RAMP, NWHEEL, RAIL_VELOCITY_CUTOFF,
+};
 use crate::frame::Side;
 use crate::params::Params;
-use crate::track::irregularity::{Irregularity, IrregularitySample};
+use crate::track::irregularity::Irregularity;
 use crate::track::layout::Layout;
 use crate::track::rigid::Track;
-use crate::track::{RailKinematics, WheelRailLoad};
+use crate::track::RailKinematics;
 use crate::vehicle::{dof, BodyFrame, Locomotive, WheelsetLoad, NBODY, NDOF};
 use crate::wear::WearModel;
 use crate::zhai::{self, ZhaiParams};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
-/// Cut-off frequency (Hz) of the first-order low-pass filter applied to the rail velocities
-/// that enter the creepages (flexible track); see the module docs.
-pub const RAIL_VELOCITY_CUTOFF: f64 = 150.0;
 /// Wear output grid: wheel profile coordinates from `WEAR_GRID_START` in 1 mm steps.
 pub const WEAR_GRID_START: f64 = -0.060;
 /// Number of wear output grid points (s_w = -60 mm .. +55 mm: field-side tread end to the
@@ -101,12 +71,8 @@ pub fn wear_grid_point(k: usize) -> f64 {
     WEAR_GRID_START + k as f64 * 1e-3
 }
 
-/// Length over which the irregularities are faded in after the start (m).
-pub const IRREGULARITY_RAMP: f64 = 10.0;
 /// Height of the car body floor above rail top for the floor accelerations (m) *(assumed)*.
 pub const FLOOR_HEIGHT: f64 = 1.2;
-/// Number of wheels.
-pub const NWHEEL: usize = 8;
 
 /// Errors of the simulation (the FMI layer turns them into fmi2Error with the message).
 #[derive(Debug, Clone, PartialEq)]
@@ -185,50 +151,6 @@ pub struct Outputs {
     pub wear_grid: Vec<f64>,
 }
 
-/// One solved contact patch of the current step.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
-pub struct ContactResult {
-    pub point: ContactPoint,
-    /// Normal force (N), semi-axes (m).
-    pub normal: f64,
-    pub a: f64,
-    pub b: f64,
-    /// Creepages (-, -, 1/m).
-    pub xi_x: f64,
-    pub xi_y: f64,
-    pub phi: f64,
-    /// FASTSIM forces on the wheel in the contact frame (N) and spin moment (N m).
-    pub fx: f64,
-    pub fy: f64,
-    pub mz: f64,
-}
-
-/// Contact state of one wheel in the current step.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
-pub struct WheelContact {
-    pub count: usize,
-    pub contacts: [ContactResult; MAX_CONTACTS],
-    /// Resultant force of the rail on the wheel, track frame (N).
-    pub force: [f64; 3],
-    /// Rail pose at the wheel used by the search (elastic + irregularity).
-    pub rail: RailPose,
-    /// Wear number T gamma (N).
-    pub wear_number: f64,
-}
-
-/// Wall-clock time spent in each part of the coupled step (benchmark instrumentation; off by
-/// default, not part of the FMU state).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct StepTimings {
-    /// Internal steps timed.
-    pub steps: u64,
-    /// Seconds in contact search (+ Hertz, creepages), FASTSIM + wear, track, vehicle.
-    pub contact_search: f64,
-    pub fastsim_wear: f64,
-    pub track: f64,
-    pub vehicle: f64,
-}
-
 /// One simulation: the assembled model, its state and its outputs.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Simulation {
@@ -237,14 +159,12 @@ pub struct Simulation {
     loco: Locomotive,
     layout: Layout,
     irregularity: Irregularity,
-    geometry: WheelRailGeometry,
     offsets: [f64; NBODY],
     static_loads: [f64; 4],
     z_ref: [f64; 4],
-    g_hertz_nominal: f64,
     // state
     track: Track,
-    profiles: Vec<WheelProfile>,
+    wheel_rail: WheelRail,
     x: Vec<f64>,
     v: Vec<f64>,
     a: Vec<f64>,
@@ -254,28 +174,18 @@ pub struct Simulation {
     l2_rate_prev: Vec<f64>,
     first: bool,
     wear: WearModel,
-    fastsim: Fastsim,
     steps: u64,
     h: f64,
     t_base: f64,
     steps_base: u64,
     torque: [f64; 4],
     // per-step work data (no allocation in the loop)
-    wheels: [WheelContact; NWHEEL],
-    /// Low-pass filtered rail velocities (vy, vz, roll rate) at each wheel, for the creepages.
-    rail_vel_filtered: [[f64; 3]; NWHEEL],
-    loads: Vec<WheelRailLoad>,
     frames: [BodyFrame; NBODY],
-    contact_set: ContactSet,
     profile_buf: (Vec<f64>, Vec<f64>),
     revolutions: [u64; NWHEEL],
     outputs: Outputs,
     #[serde(skip)]
     timing: Option<StepTimings>,
-}
-
-fn wheel_index(ws: usize, side: Side) -> usize {
-    2 * ws + side.index()
 }
 
 const DOF_NAMES: [&str; 6] = ["x", "y", "z", "roll", "pitch/spin", "yaw"];
@@ -329,7 +239,9 @@ impl Simulation {
             .map_err(SimError::Param)?;
         let offsets = loco.body_offsets();
         let static_loads = loco.static_wheelset_loads();
-        let track = Track::new(&p.track, 0.0).map_err(SimError::Param)?;
+        let mut track = Track::new(&p.track, 0.0).map_err(SimError::Param)?;
+        let wheel_rail = WheelRail::new(p, geometry, wheel);
+        track.set_implicit(wheel_rail.is_implicit());
         let nd = loco.n_dampers();
         let mut l2 = vec![0.0; nd];
         loco.initial_damper_states(&mut l2);
@@ -350,19 +262,15 @@ impl Simulation {
                 w.wear_depth = vec![0.0; outputs.wear_grid.len()];
             }
         }
-        let fastsim = Fastsim::new(p.contact.fastsim_nx as usize, p.contact.fastsim_ny as usize);
-        let g_hertz_nominal = hertz::zhai_g(p.vehicle.r0, p.contact.hertz_conical);
         let mut sim = Self {
             loco,
             layout,
             irregularity,
-            geometry,
             offsets,
             static_loads,
             z_ref: [0.0; 4],
-            g_hertz_nominal,
             track,
-            profiles: vec![wheel; NWHEEL],
+            wheel_rail,
             x: vec![0.0; NDOF],
             v: vec![0.0; NDOF],
             a: vec![0.0; NDOF],
@@ -372,17 +280,12 @@ impl Simulation {
             l2,
             first: true,
             wear,
-            fastsim,
             steps: 0,
             h,
             t_base: 0.0,
             steps_base: 0,
             torque: [0.0; 4],
-            wheels: [WheelContact::default(); NWHEEL],
-            rail_vel_filtered: [[0.0; 3]; NWHEEL],
-            loads: Vec::with_capacity(NWHEEL * MAX_CONTACTS),
             frames: [BodyFrame::default(); NBODY],
-            contact_set: ContactSet::default(),
             profile_buf: (Vec::new(), Vec::new()),
             revolutions: [0; NWHEEL],
             outputs,
@@ -465,17 +368,23 @@ impl Simulation {
 
     /// Current wheel profile of wheel `ws` (0..4), `side`.
     pub fn wheel_profile(&self, ws: usize, side: Side) -> &WheelProfile {
-        &self.profiles[wheel_index(ws, side)]
+        self.wheel_rail.profile(wheel_index(ws, side))
     }
 
     /// Contact state of a wheel in the last step.
     pub fn wheel_contact(&self, ws: usize, side: Side) -> &WheelContact {
-        &self.wheels[wheel_index(ws, side)]
+        self.wheel_rail.wheel(wheel_index(ws, side))
     }
 
     /// Vehicle DOF displacements and velocities (see `vehicle::dof`).
     pub fn dofs(&self) -> (&[f64], &[f64]) {
         (&self.x, &self.v)
+    }
+
+    /// Elastic rail motion (track only, no irregularity) under wheel `ws` (0..4), `side`.
+    pub fn rail_elastic(&self, ws: usize, side: Side) -> RailKinematics {
+        let s_w = self.position_at(self.time()) + self.offsets[3 + ws];
+        self.track.rail_at(side, s_w)
     }
 
     /// Static vertical load of each wheelset (N).
@@ -523,195 +432,26 @@ impl Simulation {
         }
     }
 
-    /// Contact forces of every wheel for the current predicted state, written into
-    /// `self.wheels` and `self.loads`; optionally accumulating wear over `dt`.
-    /// Returns the wheelset resultants.
-    fn contact_forces(&mut self, s_centre: f64, wear_dt: Option<f64>) -> [WheelsetLoad; 4] {
-        let p = &self.params;
-        let speed = p.vehicle.speed;
-        let r0 = p.vehicle.r0;
-        let mu = p.contact.friction;
-        let irr_weight = if p.irregularity.enabled {
-            (s_centre / IRREGULARITY_RAMP).clamp(0.0, 1.0)
-        } else {
-            0.0
+    /// Contact forces of every wheel at the current predicted state (see `coupling`);
+    /// `step = Some(h)` in a dynamic step (filter, implicit solve, wear), `None` at rest.
+    fn contact_forces(&mut self, s_centre: f64, step: Option<f64>) -> [WheelsetLoad; 4] {
+        let vs = VehicleState {
+            x: &self.x,
+            v: &self.v,
+            z_ref: &self.z_ref,
+            offsets: &self.offsets,
+            frames: &self.frames,
+            s_centre,
         };
-        self.loads.clear();
-        let mut result = [WheelsetLoad::default(); 4];
-        #[allow(clippy::needless_range_loop)] // w indexes DOFs, frames, offsets and wheels
-        for w in 0..4 {
-            let i0 = dof::wheelset(w);
-            let s_w = s_centre + self.offsets[3 + w];
-            let kappa = self.frames[3 + w].kappa;
-            let pose = WheelsetPose {
-                y: self.x[i0 + 1],
-                z: self.x[i0 + 2] + self.z_ref[w],
-                roll: self.x[i0 + 3],
-                yaw: self.x[i0 + 5],
-            };
-            let kin = WheelsetKinematics {
-                pose,
-                vx: self.v[i0],
-                vy: self.v[i0 + 1],
-                vz: self.v[i0 + 2],
-                roll_rate: self.v[i0 + 3],
-                yaw_rate: self.v[i0 + 5],
-                spin: speed / r0 + self.v[i0 + 4],
-                speed,
-                kappa,
-            };
-            let irr = if irr_weight > 0.0 {
-                let wgt = irr_weight;
-                let sample = self.irregularity.at(s_w);
-                IrregularitySample {
-                    left_z: wgt * sample.left_z,
-                    right_z: wgt * sample.right_z,
-                    left_y: wgt * sample.left_y,
-                    right_y: wgt * sample.right_y,
-                }
-            } else {
-                IrregularitySample::default()
-            };
-            let mut f_ws = [0.0; 3];
-            let mut m_ws = [0.0; 3];
-            for side in Side::BOTH {
-                let wi = wheel_index(w, side);
-                let sigma = side.sigma();
-                let rk_raw: RailKinematics = self.track.rail_at(side, s_w);
-                // low-pass filtered rail velocity for the creepages (module docs)
-                let fv = &mut self.rail_vel_filtered[wi];
-                if let Some(dt) = wear_dt {
-                    let tau = 1.0 / (2.0 * std::f64::consts::PI * RAIL_VELOCITY_CUTOFF);
-                    let beta = dt / (tau + dt);
-                    fv[0] += beta * (rk_raw.vy - fv[0]);
-                    fv[1] += beta * (rk_raw.vz - fv[1]);
-                    fv[2] += beta * (rk_raw.roll_rate - fv[2]);
-                }
-                let rk = RailKinematics {
-                    vy: fv[0],
-                    vz: fv[1],
-                    roll_rate: fv[2],
-                    ..rk_raw
-                };
-                let (iy, iz) = match side {
-                    Side::Left => (irr.left_y, irr.left_z),
-                    Side::Right => (irr.right_y, irr.right_z),
-                };
-                let rail = RailPose {
-                    y: rk.y + iy,
-                    z: rk.z + iz,
-                    roll: rk.roll,
-                };
-                let t_search = self.timing.map(|_| std::time::Instant::now());
-                self.geometry.search(
-                    side,
-                    &self.profiles[wi],
-                    &pose,
-                    &rail,
-                    &mut self.contact_set,
-                );
-                if let (Some(t0), Some(tm)) = (t_search, self.timing.as_mut()) {
-                    tm.contact_search += t0.elapsed().as_secs_f64();
-                }
-                let wc = &mut self.wheels[wi];
-                wc.count = 0;
-                wc.force = [0.0; 3];
-                wc.rail = rail;
-                wc.wear_number = 0.0;
-                for cp in self.contact_set.as_slice() {
-                    let g = if cp.rolling_radius > 0.0 {
-                        hertz::zhai_g(cp.rolling_radius, p.contact.hertz_conical)
-                    } else {
-                        self.g_hertz_nominal
-                    };
-                    let normal_el = hertz::normal_force(cp.penetration, g);
-                    if normal_el <= 0.0 {
-                        continue;
-                    }
-                    // contact damping (module docs); the normal force never pulls
-                    let (cr, vn): (Creepage, f64) =
-                        creepages_and_normal_velocity(side, cp, &kin, &rk);
-                    let normal = (normal_el - p.contact.normal_damping * vn).max(0.0);
-                    if normal <= 0.0 {
-                        continue;
-                    }
-                    let ell = hertz::ellipse(
-                        normal,
-                        0.5 * cp.curv_wheel_long,
-                        0.5 * (cp.curv_wheel_lat + cp.curv_rail_lat),
-                        p.contact.e,
-                        p.contact.nu,
-                    );
-                    let t_fs = self.timing.map(|_| std::time::Instant::now());
-                    let sol = self.fastsim.solve(
-                        ell.a,
-                        ell.b,
-                        &cr,
-                        normal,
-                        mu,
-                        p.contact.g_shear,
-                        p.contact.nu,
-                    );
-                    let (fx, fy, mz) = (sol.fx, sol.fy, sol.mz);
-                    if let Some(dt) = wear_dt {
-                        if p.wear.enabled {
-                            self.wear.accumulate(
-                                wi,
-                                side,
-                                cp,
-                                self.fastsim.solution(),
-                                speed,
-                                dt,
-                                r0,
-                                p.wear.mileage_factor,
-                                p.wear.density,
-                            );
-                        }
-                    }
-                    if let (Some(t0), Some(tm)) = (t_fs, self.timing.as_mut()) {
-                        tm.fastsim_wear += t0.elapsed().as_secs_f64();
-                    }
-                    let wn = WearModel::wear_number(fx, fy, mz, cr.xi_x, cr.xi_y, cr.phi);
-                    // force of the rail on the wheel in the track frame
-                    let (sd, cd) = cp.angle.sin_cos();
-                    let n = [0.0, -sigma * sd, cd];
-                    let ty = [0.0, cd, sigma * sd];
-                    let f = [fx, normal * n[1] + fy * ty[1], normal * n[2] + fy * ty[2]];
-                    let r = [cp.x, cp.y, cp.z];
-                    let m = cross(r, f);
-                    for k in 0..3 {
-                        f_ws[k] += f[k];
-                        m_ws[k] += m[k] + mz * n[k];
-                        wc.force[k] += f[k];
-                    }
-                    wc.wear_number += wn;
-                    if wc.count < MAX_CONTACTS {
-                        wc.contacts[wc.count] = ContactResult {
-                            point: *cp,
-                            normal,
-                            a: ell.a,
-                            b: ell.b,
-                            xi_x: cr.xi_x,
-                            xi_y: cr.xi_y,
-                            phi: cr.phi,
-                            fx,
-                            fy,
-                            mz,
-                        };
-                        wc.count += 1;
-                    }
-                    self.loads.push(WheelRailLoad {
-                        side,
-                        s: s_w + cp.x,
-                        fy: -f[1],
-                        fz: -f[2],
-                        mx: cp.rail_lever_y * (-f[2]) - cp.rail_lever_z * (-f[1]),
-                    });
-                }
-            }
-            result[w] = WheelsetLoad { f: f_ws, m: m_ws };
-        }
-        result
+        let step = step.map(|h| (h, Some(&mut self.wear)));
+        self.wheel_rail.forces(
+            &self.params,
+            &vs,
+            &self.irregularity,
+            &mut self.track,
+            step,
+            &mut self.timing,
+        )
     }
 
     /// One internal step of size `self.h` (the coupled step of the module docs).
@@ -751,7 +491,7 @@ impl Simulation {
         let loads = self.contact_forces(s_centre, Some(h));
         // 7. rails and vehicle
         let t2 = self.timing.map(|_| std::time::Instant::now());
-        self.track.set_loads(&self.loads);
+        self.track.set_loads(self.wheel_rail.loads());
         let t3 = self.timing.map(|_| std::time::Instant::now());
         std::mem::swap(&mut self.a, &mut self.a_prev);
         std::mem::swap(&mut self.l2_rate, &mut self.l2_rate_prev);
@@ -784,14 +524,14 @@ impl Simulation {
 
     /// Removes the wear of the last revolution from wheel `wi`'s profile.
     fn update_wheel_profile(&mut self, wi: usize) -> Result<(), SimError> {
-        let (s, r) = self.profiles[wi].points();
+        let (s, r) = self.wheel_rail.profile(wi).points();
         let (s, r) = (s.to_vec(), r.to_vec());
         let (so, ro) = &mut self.profile_buf;
         self.wear.update_profile(wi, &s, &r, so, ro);
         let prof = WheelProfile::from_points(so, ro).map_err(|e| {
             SimError::Unstable(format!("worn profile of wheel {} rejected: {e}", wi + 1))
         })?;
-        self.profiles[wi] = prof;
+        self.wheel_rail.set_profile(wi, prof);
         Ok(())
     }
 
@@ -862,7 +602,7 @@ impl Simulation {
                 let mut rsum = 0.0;
                 let mut n = 0.0;
                 for side in Side::BOTH {
-                    let wc = &self.wheels[wheel_index(w, side)];
+                    let wc = self.wheel_rail.wheel(wheel_index(w, side));
                     for c in &wc.contacts[..wc.count] {
                         // lever arm of the contact point below the axle (pure rolling: xi_x = 0)
                         rsum += -c.point.z * c.normal;
@@ -875,13 +615,13 @@ impl Simulation {
                 }
             }
             let _ = self.contact_forces(s_centre, None);
-            let loads = self.loads.clone();
+            let loads = self.wheel_rail.loads().to_vec();
             self.track
                 .solve_static(&loads)
                 .map_err(|m| SimError::Unstable(format!("track static solution: {m}")))?;
         }
         let loads = self.contact_forces(s_centre, None);
-        self.track.set_loads(&self.loads);
+        self.track.set_loads_static(self.wheel_rail.loads());
         self.vehicle_accelerations(&loads);
         self.a_prev.copy_from_slice(&self.a);
         self.l2_rate_prev.copy_from_slice(&self.l2_rate);
@@ -941,7 +681,7 @@ impl Simulation {
             let mut unload: f64 = 0.0;
             for side in Side::BOTH {
                 let wi = wheel_index(w, side);
-                let wc = &self.wheels[wi];
+                let wc = self.wheel_rail.wheel(wi);
                 let out = &mut wo.wheel[side.index()];
                 let sigma = side.sigma();
                 out.p = wc.force[2];
@@ -987,13 +727,4 @@ impl Simulation {
             wo.unloading_ratio = unload.max(0.0);
         }
     }
-}
-
-#[inline]
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }

@@ -780,6 +780,9 @@ pub fn build_table() -> Vec<VariableDef> {
         out_const(t, &format!("wear.grid[{}]", k + 1), "m", "mm", "Wheel profile coordinate s_w of wear output grid point k (1 mm spacing)", |_, ix| crate::simulation::wear_grid_point(ix.k), ix);
     }
 
+    // ---- added later: appended so that the earlier value references stay ----
+    integer(t, "solver.coupling", 0, 1, "Wheel/rail coupling: 0 explicit (reference), 1 implicit normal contact with the rail compliance of the step", |p| p.solver.coupling, |p, v| p.solver.coupling = v);
+
     std::mem::take(t)
 }
 

@@ -14,6 +14,7 @@
 //!   writes every output every N steps to the CSV (default `results/default_run.csv`, full
 //!   default stop time = layout length / speed, H = 0.001 s, N = 10).
 
+mod accuracy;
 mod cases;
 mod study;
 
@@ -460,6 +461,7 @@ fn main() -> ExitCode {
         Some("run") => run(&args[1..]),
         Some("study") => study::study(&args[1..], &resources_dir()),
         Some("cases") => cases::cases(&args[1..], &resources_dir()),
+        Some("accuracy") => accuracy::accuracy(&args[1..], &resources_dir()),
         _ => Err(USAGE.to_string()),
     };
     match r {

@@ -55,6 +55,22 @@
 //! Torsion modes are capped at [`max_torsion_modes`] (70 for 40 m; stability, see there).
 //! Stability at h = 1e-4 s verified over 2 s (moving wheel test); h = 1.2e-4 s also ran 2 s.
 //!
+//! # Implicit wheel loads (`solver.coupling = implicit`, [`FlexibleTrack::set_implicit`])
+//! The modal force is split into its fastener part (extrapolated as above) and its wheel part
+//! `g_w`, which ramps linearly from `g_w(t_n)` to the unknown `g_w(t_{n+1})`. `predict` gives
+//! the free response (the wheel part held at t_n, `eta* = ... + (d0 - d1) p g_w,n`; shear
+//! branch: fastener part only); [`FlexibleTrack::set_loads`] adds `d1 p g_w,n+1` (rates
+//! `v1 p g_w,n+1`; shear branch `p g_w,n+1 / omega^2`) before the seat kinematics and the
+//! fastener forces of t_{n+1} are evaluated. The rail displacement at a point is therefore
+//! affine in the wheel loads of t_{n+1}, with the point compliance
+//! `C_f(x_i, x_j) = sum_k sin(k pi x_i / l_r) sin(k pi x_j / l_r) w_f,k`,
+//! `w_f,k = n_f^2 sum_b p_kb^2 d1_kb` (shear branch `p^2 / omega^2`), which
+//! [`FlexibleTrack::point_compliance`] returns for the wheel/rail coupling (`crate::coupling`).
+//! With `d1 -> h^2/6 / (mode)` for low modes and the static compliance for high ones, `C` is
+//! the step's rail flexibility: the contact loop through the light local rail modes is solved
+//! instead of being iterated explicitly. Both schemes integrate the same equations; the
+//! implicit one differs from the explicit by O(h^2) in the wheel forcing.
+//!
 //! # Defaults and convergence (tests/track_flexible.rs, measured)
 //! The coupled simulation's defaults are 60 lateral / 80 vertical / 60 torsion modes (see
 //! `TrackParams::modes_lateral`): with 100 modes per family the explicit wheel/rail coupling
@@ -97,7 +113,7 @@
 #![allow(clippy::needless_range_loop, clippy::manual_memcpy)]
 
 use super::timoshenko::{sin_series, BendingSection, ModalFamily, StepCoeffs};
-use super::{RailKinematics, WheelRailLoad};
+use super::{PointCompliance, RailKinematics, WheelRailLoad};
 use crate::frame::Side;
 use crate::params::TrackParams;
 use serde::{Deserialize, Serialize};
@@ -248,6 +264,19 @@ pub struct FlexibleTrack {
     qperm: Vec<[f64; 12]>,
     fsum: Vec<[f64; 6]>,
     fdif: Vec<[f64; 6]>,
+    /// Implicit wheel loads (`solver.coupling = implicit`, see "Implicit wheel loads").
+    implicit: bool,
+    /// Wheel part of the modal forces at t_n and t_{n-1} (implicit only), columns as `f_now`.
+    fw_now: Vec<[f64; 6]>,
+    fw_prev: Vec<[f64; 6]>,
+    /// The last `predict` was a restart (phi = 0).
+    restarted: bool,
+    /// Point-compliance weights per family and mode for the current step (implicit only):
+    /// displacement at t_{n+1} per unit wheel modal force at t_{n+1}, and velocity.
+    cw: [Vec<f64>; 3],
+    cv: [Vec<f64>; 3],
+    /// Sine series at four wheel positions (scratch of `point_compliance`).
+    sin4: Vec<f64>,
 }
 
 impl FlexibleTrack {
@@ -377,6 +406,13 @@ impl FlexibleTrack {
             qperm: vec![[0.0; 12]; n_max],
             fsum: vec![[0.0; 6]; n_s.div_ceil(2)],
             fdif: vec![[0.0; 6]; n_s.div_ceil(2)],
+            implicit: false,
+            fw_now: vec![[0.0; 6]; n_max],
+            fw_prev: vec![[0.0; 6]; n_max],
+            restarted: true,
+            cw: [Vec::new(), Vec::new(), Vec::new()],
+            cv: [Vec::new(), Vec::new(), Vec::new()],
+            sin4: vec![0.0; 4 * n_max],
             fam,
         };
         t.i0 = ((s_centre - 0.5 * l_r + x_off) / l_s).round() as i64;
@@ -434,8 +470,80 @@ impl FlexibleTrack {
             let c = &mut self.coeffs[f];
             c.clear();
             c.extend(self.fam[f].omega.iter().map(|&w| StepCoeffs::new(w, h)));
+            // point-compliance weights of the implicit wheel loads (module docs)
+            let fam = &self.fam[f];
+            let n2 = self.norm[f] * self.norm[f];
+            let (cw, cv) = (&mut self.cw[f], &mut self.cv[f]);
+            cw.clear();
+            cv.clear();
+            for k in 0..fam.n_modes {
+                let (mut wd, mut wv) = (0.0, 0.0);
+                for b in 0..fam.per_mode {
+                    let m = k * fam.per_mode + b;
+                    let p2 = fam.p[m] * fam.p[m];
+                    if fam.upper[m] {
+                        let w2 = fam.omega[m] * fam.omega[m];
+                        wd += p2 / w2;
+                        wv += p2 / (w2 * h);
+                    } else {
+                        wd += p2 * self.coeffs[f][m].d1;
+                        wv += p2 * self.coeffs[f][m].v1;
+                    }
+                }
+                cw.push(n2 * wd);
+                cv.push(n2 * wv);
+            }
         }
         self.h = h;
+    }
+
+    /// Selects implicit (`true`) or explicit wheel loads (module docs); call before the run.
+    pub fn set_implicit(&mut self, on: bool) {
+        self.implicit = on;
+    }
+
+    /// Point compliance of the step (implicit wheel loads) at the wheel positions `s` (track
+    /// positions, m; see [`PointCompliance`]). Valid after `predict`.
+    pub fn point_compliance(&mut self, s: &[f64; 4]) -> PointCompliance {
+        let mut pc = PointCompliance::default();
+        let (c, cvel) = (&mut pc.disp, &mut pc.vel);
+        let s0 = self.window_start();
+        let n = self.n_max;
+        let buf = &mut self.sin4;
+        let mut inside = [false; 4];
+        for i in 0..4 {
+            let x = s[i] - s0;
+            inside[i] = x > 0.0 && x < self.l_r;
+            if inside[i] {
+                sin_series(PI * x / self.l_r, &mut buf[i * n..(i + 1) * n]);
+            }
+        }
+        for f in 0..3 {
+            let (cw, cv) = (&self.cw[f], &self.cv[f]);
+            let nm = cw.len();
+            for i in 0..4 {
+                if !inside[i] {
+                    continue;
+                }
+                for j in i..4 {
+                    if !inside[j] {
+                        continue;
+                    }
+                    let (si, sj) = (&buf[i * n..i * n + nm], &buf[j * n..j * n + nm]);
+                    let (mut a, mut b) = (0.0, 0.0);
+                    for k in 0..nm {
+                        let ss = si[k] * sj[k];
+                        a += ss * cw[k];
+                        b += ss * cv[k];
+                    }
+                    c[f][i][j] = a;
+                    c[f][j][i] = a;
+                    cvel[f][i][j] = b;
+                    cvel[f][j][i] = b;
+                }
+            }
+        }
+        pc
     }
 
     /// Advance from t_n to t_{n+1} = t_n + h (explicit), then shift the window if needed for
@@ -463,6 +571,31 @@ impl FlexibleTrack {
                 let ap = &mut self.eta_acc_prev[col];
                 for k in 0..fam.n_modes {
                     let fk = self.f_now[k][col];
+                    if self.implicit {
+                        // Implicit wheel loads: the fastener part is extrapolated as below,
+                        // the wheel part ramps linearly to the (unknown) t_{n+1} value; this
+                        // is the free response, `set_loads` adds the t_{n+1} wheel part.
+                        let fw = self.fw_now[k][col];
+                        let dff = (fk - fw) - (self.f_prev[k][col] - self.fw_prev[k][col]);
+                        for b in 0..per {
+                            let m = k * per + b;
+                            let pm = fam.p[m];
+                            let (e, v) = (eta[m], etad[m]);
+                            if fam.upper[m] {
+                                let w2 = fam.omega[m] * fam.omega[m];
+                                eta[m] = pm * (fk - fw) / w2;
+                                etad[m] = if restart { 0.0 } else { pm * dff * inv_h / w2 };
+                            } else {
+                                let c = &self.coeffs[f][m];
+                                let (g, dg, gw) = (pm * fk, pm * dff, pm * fw);
+                                eta[m] =
+                                    c.c * e + c.s * v + c.d0 * g + ramp * c.d1 * dg - c.d1 * gw;
+                                etad[m] =
+                                    -c.ws * e + c.c * v + c.v0 * g + ramp * c.v1 * dg - c.v1 * gw;
+                            }
+                        }
+                        continue;
+                    }
                     let dfk = fk - self.f_prev[k][col];
                     for b in 0..per {
                         let m = k * per + b;
@@ -508,6 +641,8 @@ impl FlexibleTrack {
             }
         }
         self.f_prev.copy_from_slice(&self.f_now);
+        self.fw_prev.copy_from_slice(&self.fw_now);
+        self.restarted = restart;
         // Window shifts. The two thresholds differ by a hysteresis of 1e-9 m: without it, a
         // vehicle position landing exactly on the threshold (round-off) made the window shift
         // forward and back up to the guard count within one step, and the truncated-basis
@@ -526,11 +661,22 @@ impl FlexibleTrack {
             }
             guard += 1;
         }
-        self.update_kinematics();
+        if self.implicit {
+            // the seats follow in `set_loads`, after the wheel part of t_{n+1}
+            self.update_modal_coordinates();
+        } else {
+            self.update_kinematics();
+        }
     }
 
     /// Normalised modal q, qdot per mode and the rail kinematics at the sleepers.
     fn update_kinematics(&mut self) {
+        self.update_modal_coordinates();
+        self.update_seats();
+    }
+
+    /// Normalised modal q, qdot per mode (what `rail_at` reads).
+    fn update_modal_coordinates(&mut self) {
         for q in self.qbuf.iter_mut() {
             *q = [0.0; 12];
         }
@@ -552,6 +698,10 @@ impl FlexibleTrack {
                 }
             }
         }
+    }
+
+    /// Rail kinematics at the sleepers from `qbuf`.
+    fn update_seats(&mut self) {
         // Sleepers are symmetric about the window centre: x_{N_S-1-j} = l_r - x_j, so
         // sin(k pi x_{N_S-1-j} / l_r) = (-1)^(k+1) sin(k pi x_j / l_r): one pass over half the
         // rows gives both sleepers (odd k add, even k subtract).
@@ -653,6 +803,15 @@ impl FlexibleTrack {
                 matvec(ps, &old[..nf], &mut new[..nf]);
                 for k in 0..nf {
                     self.f_prev[k][col] = new[k];
+                }
+                if self.implicit {
+                    for k in 0..nf {
+                        old[k] = self.fw_prev[k][col];
+                    }
+                    matvec(ps, &old[..nf], &mut new[..nf]);
+                    for k in 0..nf {
+                        self.fw_prev[k][col] = new[k];
+                    }
                 }
             }
         }
@@ -770,7 +929,31 @@ impl FlexibleTrack {
     }
 
     /// Wheel loads at t_{n+1}: modal forces and sleeper/ballast accelerations at t_{n+1}.
+    /// With implicit wheel loads, first the rail's response to them over the step is added
+    /// to the free response of `predict`.
     pub fn set_loads(&mut self, loads: &[WheelRailLoad]) {
+        if self.implicit {
+            self.set_wheel_modal_forces(loads);
+            self.add_wheel_response();
+            self.update_kinematics();
+        } else {
+            self.set_wheel_loads_explicit(loads);
+        }
+        self.add_element_forces();
+    }
+
+    /// Forcing of a state in static equilibrium under `loads` (no response over a step, for
+    /// either scheme): wheel and fastener modal forces at t_n and t_{n-1}.
+    pub fn set_loads_static(&mut self, loads: &[WheelRailLoad]) {
+        self.set_wheel_loads_explicit(loads);
+        self.fw_now.copy_from_slice(&self.f_now);
+        self.add_element_forces();
+        self.f_prev.copy_from_slice(&self.f_now);
+        self.fw_prev.copy_from_slice(&self.fw_now);
+    }
+
+    /// The wheel modal forces of `loads` into `f_now` (explicit wheel loads).
+    fn set_wheel_loads_explicit(&mut self, loads: &[WheelRailLoad]) {
         for f in self.f_now.iter_mut() {
             *f = [0.0; 6];
         }
@@ -791,6 +974,11 @@ impl FlexibleTrack {
                 f[4 + r] += sk * mx;
             }
         }
+    }
+
+    /// Fastener forces on the rails (added to `f_now`) and sleeper/ballast accelerations at
+    /// the current seat kinematics.
+    fn add_element_forces(&mut self) {
         for j in 0..self.n_s {
             let nbx = Self::neighbours(&self.xs, j);
             let nbv = Self::neighbours(&self.vs, j);
@@ -980,12 +1168,47 @@ impl FlexibleTrack {
         }
         self.update_kinematics();
         // Consistent forcing at the new state (equals f_tot up to round-off).
-        self.set_loads(loads);
-        self.f_prev.copy_from_slice(&self.f_now);
+        self.set_loads_static(loads);
         self.check_finite()
     }
 
     /// Wheel-load modal forces only (into `f_now`).
+    /// Implicit wheel loads: adds the response over the step to the wheel modal forces of
+    /// t_{n+1} (in `f_now`, from `set_wheel_modal_forces`) to the free state and keeps them
+    /// as `fw_now`. The ramp from t_n to t_{n+1} gives `d1`, `v1` per lower oscillator; the
+    /// quasi-static shear branch takes `p g / omega^2` and the rate of the wheel part.
+    fn add_wheel_response(&mut self) {
+        let inv_h = 1.0 / self.h;
+        for f in 0..3 {
+            let fam = &self.fam[f];
+            let per = fam.per_mode;
+            for rail in 0..2 {
+                let col = f * 2 + rail;
+                let (eta, etad) = (&mut self.eta[col], &mut self.etad[col]);
+                for k in 0..fam.n_modes {
+                    let gw = self.f_now[k][col];
+                    let gw_old = self.fw_prev[k][col];
+                    for b in 0..per {
+                        let m = k * per + b;
+                        let pm = fam.p[m];
+                        if fam.upper[m] {
+                            let w2 = fam.omega[m] * fam.omega[m];
+                            eta[m] += pm * gw / w2;
+                            if !self.restarted {
+                                etad[m] += pm * (gw - gw_old) * inv_h / w2;
+                            }
+                        } else {
+                            let c = &self.coeffs[f][m];
+                            eta[m] += c.d1 * pm * gw;
+                            etad[m] += c.v1 * pm * gw;
+                        }
+                    }
+                }
+            }
+        }
+        self.fw_now.copy_from_slice(&self.f_now);
+    }
+
     fn set_wheel_modal_forces(&mut self, loads: &[WheelRailLoad]) {
         for f in self.f_now.iter_mut() {
             *f = [0.0; 6];

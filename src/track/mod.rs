@@ -27,6 +27,16 @@ pub struct RailKinematics {
     pub roll_rate: f64,
 }
 
+/// Point compliance of one step at the four wheel positions (implicit wheel loads, see
+/// `track::flexible`): `disp[f][i][j]` is the displacement of family f (0 lateral m/N,
+/// 1 vertical m/N, 2 roll rad/(N m)) at t_{n+1} at wheel i per unit load at wheel j at
+/// t_{n+1}; `vel` the same for the velocity. The same on both rails; zero on rigid track.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct PointCompliance {
+    pub disp: [[[f64; 4]; 4]; 3],
+    pub vel: [[[f64; 4]; 4]; 3],
+}
+
 /// Load of one wheel on its rail, in the track frame (equal and opposite to the rail's force on
 /// the wheel).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

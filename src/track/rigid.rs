@@ -6,7 +6,7 @@
 //! chooses the model (spec 02-track.md).
 
 use super::flexible::FlexibleTrack;
-use super::{RailKinematics, WheelRailLoad};
+use super::{PointCompliance, RailKinematics, WheelRailLoad};
 use crate::frame::Side;
 use crate::params::TrackParams;
 use serde::{Deserialize, Serialize};
@@ -50,6 +50,30 @@ impl Track {
     pub fn set_loads(&mut self, loads: &[WheelRailLoad]) {
         if let Track::Flexible(t) = self {
             t.set_loads(loads);
+        }
+    }
+
+    /// Forcing of the state in static equilibrium under `loads` (initialisation, either
+    /// wheel/rail coupling).
+    pub fn set_loads_static(&mut self, loads: &[WheelRailLoad]) {
+        if let Track::Flexible(t) = self {
+            t.set_loads_static(loads);
+        }
+    }
+
+    /// Selects implicit wheel loads (flexible track; see `track::flexible`).
+    pub fn set_implicit(&mut self, on: bool) {
+        if let Track::Flexible(t) = self {
+            t.set_implicit(on);
+        }
+    }
+
+    /// Point compliance of the step at the four wheel positions (zero on rigid track); see
+    /// [`FlexibleTrack::point_compliance`].
+    pub fn point_compliance(&mut self, s: &[f64; 4]) -> PointCompliance {
+        match self {
+            Track::Flexible(t) => t.point_compliance(s),
+            Track::Rigid => PointCompliance::default(),
         }
     }
 

@@ -1,0 +1,557 @@
+//! `fmu_build accuracy`: the accuracy table of the wheel/rail coupling (issue 10).
+//!
+//! `accuracy run [--step H] [--coupling explicit|implicit] [--rigid] [--fixed] [--guard]
+//! [--stop-time T] [--length-scale F] [--mileage-factor F] [--label L] [--out FILE.json]`
+//! (options apply in order; `--guard` selects the shortened case of [`guard_params`]) runs one
+//! case through the Rust
+//! `Simulation` API (default case: R300, 1090 m, irregularities, online wear) with
+//! communication steps of 1 ms and writes the metrics below as JSON.
+//! `accuracy compare REF.json NEW.json...` prints one markdown table row per metric with the
+//! relative difference of each NEW run against REF and whether it meets the tolerance (exit
+//! status non-zero when one does not).
+//!
+//! Metrics, per wheel (8): final wear area; max wear depth and its place on the 1 mm wear
+//! output grid; max Q; max of the 2 m sliding mean of Q/P (EN 14363 style); instantaneous max
+//! Q/P; wheel-load range (P min, P max). Leading wheelset: max |elastic lateral displacement|
+//! of either rail, max dynamic gauge widening, max |rail roll| (flexible track only).
+//! Tolerances (issue 10): wear area 3 %, wear depth 5 % and +-1 mm, Q 5 %, 2 m Q/P 3 %,
+//! instantaneous Q/P 10 %, P min / P max 3 %, rail lateral / gauge widening / roll 5 %.
+
+use locotrackwear::frame::Side;
+use locotrackwear::params::Params;
+use locotrackwear::simulation::{Simulation, WEAR_GRID_START};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// Communication step of the accuracy runs (s).
+const COMM_STEP: f64 = 1e-3;
+
+/// Metrics of one wheel.
+#[derive(Debug, Clone, Default, Serialize, Deserialize, PartialEq)]
+pub struct WheelMetrics {
+    pub wear_area: f64,
+    pub wear_depth_max: f64,
+    /// Place of the max wear depth on the wear output grid (m, s_w).
+    pub wear_depth_place: f64,
+    pub q_max: f64,
+    pub qp_2m_max: f64,
+    pub qp_max: f64,
+    pub p_min: f64,
+    pub p_max: f64,
+}
+
+/// Metrics of one run.
+#[derive(Debug, Clone, Default, Serialize, Deserialize, PartialEq)]
+pub struct RunMetrics {
+    pub label: String,
+    pub step: f64,
+    pub coupling: String,
+    pub flexible: bool,
+    pub update_strategy: i32,
+    pub simulated_s: f64,
+    pub wall_s: f64,
+    pub wheels: Vec<WheelMetrics>,
+    /// Leading wheelset: max |elastic lateral rail displacement| (either rail), max gauge
+    /// widening, max |rail roll| (m, m, rad).
+    pub rail_lat_max: f64,
+    pub gauge_widening_max: f64,
+    pub rail_roll_max: f64,
+}
+
+/// Largest mean of `x` over `window` consecutive samples (the whole record if shorter).
+pub fn max_sliding_mean(x: &[f64], window: usize) -> f64 {
+    if x.is_empty() {
+        return f64::NAN;
+    }
+    let w = window.clamp(1, x.len());
+    let mut sum: f64 = x[..w].iter().sum();
+    let mut best = sum;
+    for i in w..x.len() {
+        sum += x[i] - x[i - w];
+        best = best.max(sum);
+    }
+    best / w as f64
+}
+
+/// Runs `p` for `stop` seconds and collects the metrics.
+pub fn run_metrics(
+    p: Params,
+    stop: f64,
+    resources: &Path,
+    label: &str,
+    progress: bool,
+) -> Result<RunMetrics, String> {
+    let speed = p.vehicle.speed;
+    let mut m = RunMetrics {
+        label: label.to_string(),
+        step: p.solver.step,
+        coupling: coupling_name(&p).to_string(),
+        flexible: p.track.flexible,
+        update_strategy: p.wear.update_strategy,
+        simulated_s: stop,
+        wheels: vec![
+            WheelMetrics {
+                p_min: f64::INFINITY,
+                ..WheelMetrics::default()
+            };
+            8
+        ],
+        ..RunMetrics::default()
+    };
+    let t0 = std::time::Instant::now();
+    let mut sim = Simulation::new(p, resources).map_err(|e| e.to_string())?;
+    let n = (stop / COMM_STEP).round() as usize;
+    let mut qp: Vec<Vec<f64>> = (0..8).map(|_| Vec::with_capacity(n)).collect();
+    for k in 0..n {
+        sim.do_step(COMM_STEP)
+            .map_err(|e| format!("{label}: t = {:.3}: {e}", sim.time()))?;
+        let o = sim.outputs();
+        for (w, ws) in o.wheelset.iter().enumerate() {
+            for (s, wh) in ws.wheel.iter().enumerate() {
+                let wm = &mut m.wheels[2 * w + s];
+                wm.q_max = wm.q_max.max(wh.q);
+                wm.qp_max = wm.qp_max.max(wh.derailment_coefficient);
+                wm.p_min = wm.p_min.min(wh.p);
+                wm.p_max = wm.p_max.max(wh.p);
+                qp[2 * w + s].push(wh.derailment_coefficient);
+            }
+        }
+        let l = sim.rail_elastic(0, Side::Left);
+        let r = sim.rail_elastic(0, Side::Right);
+        m.rail_lat_max = m.rail_lat_max.max(l.y.abs()).max(r.y.abs());
+        m.gauge_widening_max = m.gauge_widening_max.max(o.wheelset[0].gauge_widening);
+        m.rail_roll_max = m.rail_roll_max.max(l.roll.abs()).max(r.roll.abs());
+        if progress && k % 5000 == 4999 {
+            eprintln!(
+                "{label}: {:.1} / {stop:.1} s simulated, {:.0} s wall",
+                sim.time(),
+                t0.elapsed().as_secs_f64()
+            );
+        }
+    }
+    let window = (2.0 / (speed * COMM_STEP)).round() as usize;
+    let o = sim.outputs();
+    for (i, wm) in m.wheels.iter_mut().enumerate() {
+        let wh = &o.wheelset[i / 2].wheel[i % 2];
+        wm.wear_area = wh.wear_area;
+        let (k, d) =
+            wh.wear_depth.iter().enumerate().fold(
+                (0, 0.0),
+                |(kb, db), (k, &d)| if d > db { (k, d) } else { (kb, db) },
+            );
+        wm.wear_depth_max = d;
+        wm.wear_depth_place = WEAR_GRID_START + k as f64 * 1e-3;
+        wm.qp_2m_max = max_sliding_mean(&qp[i], window);
+    }
+    m.wall_s = t0.elapsed().as_secs_f64();
+    Ok(m)
+}
+
+fn coupling_name(p: &Params) -> &'static str {
+    locotrackwear::params::coupling_name(p.solver.coupling)
+}
+
+/// One compared quantity: name, reference value, new value, relative tolerance (or absolute
+/// tolerance in m for places), whether the comparison is absolute.
+struct Row {
+    name: String,
+    reference: f64,
+    value: f64,
+    tol: f64,
+    absolute: bool,
+}
+
+impl Row {
+    fn error(&self) -> f64 {
+        if self.absolute {
+            (self.value - self.reference).abs()
+        } else if self.reference.abs() > 0.0 {
+            (self.value - self.reference).abs() / self.reference.abs()
+        } else {
+            self.value.abs()
+        }
+    }
+    fn ok(&self) -> bool {
+        self.error() <= self.tol * (1.0 + 1e-9)
+    }
+}
+
+const WHEEL_NAMES: [&str; 8] = [
+    "ws1 L", "ws1 R", "ws2 L", "ws2 R", "ws3 L", "ws3 R", "ws4 L", "ws4 R",
+];
+
+fn rows(r: &RunMetrics, n: &RunMetrics) -> Vec<Row> {
+    let mut v = Vec::new();
+    let mut push = |name: String, a: f64, b: f64, tol: f64, absolute: bool| {
+        v.push(Row {
+            name,
+            reference: a,
+            value: b,
+            tol,
+            absolute,
+        })
+    };
+    for (i, (a, b)) in r.wheels.iter().zip(&n.wheels).enumerate() {
+        let w = WHEEL_NAMES[i];
+        // wear too small to matter (below 1 % of the largest wheel's) is compared absolutely
+        // against 3 % of the largest: a relative error of a near-zero area means nothing
+        let area_scale = r.wheels.iter().map(|x| x.wear_area).fold(0.0, f64::max);
+        if a.wear_area >= 0.01 * area_scale {
+            push(
+                format!("{w} wear area"),
+                a.wear_area,
+                b.wear_area,
+                0.03,
+                false,
+            );
+            push(
+                format!("{w} max wear depth"),
+                a.wear_depth_max,
+                b.wear_depth_max,
+                0.05,
+                false,
+            );
+            push(
+                format!("{w} place of max depth (m)"),
+                a.wear_depth_place,
+                b.wear_depth_place,
+                1.0e-3,
+                true,
+            );
+        }
+        push(format!("{w} max Q"), a.q_max, b.q_max, 0.05, false);
+        push(
+            format!("{w} max Q/P 2 m"),
+            a.qp_2m_max,
+            b.qp_2m_max,
+            0.03,
+            false,
+        );
+        push(format!("{w} max Q/P"), a.qp_max, b.qp_max, 0.10, false);
+        push(format!("{w} P min"), a.p_min, b.p_min, 0.03, false);
+        push(format!("{w} P max"), a.p_max, b.p_max, 0.03, false);
+    }
+    if r.flexible {
+        push(
+            "ws1 max rail lateral".into(),
+            r.rail_lat_max,
+            n.rail_lat_max,
+            0.05,
+            false,
+        );
+        push(
+            "ws1 max gauge widening".into(),
+            r.gauge_widening_max,
+            n.gauge_widening_max,
+            0.05,
+            false,
+        );
+        push(
+            "ws1 max rail roll".into(),
+            r.rail_roll_max,
+            n.rail_roll_max,
+            0.05,
+            false,
+        );
+    }
+    v
+}
+
+/// Compares `new` against `reference`: the failing rows (empty when every tolerance holds).
+pub fn failures(reference: &RunMetrics, new: &RunMetrics) -> Vec<String> {
+    rows(reference, new)
+        .iter()
+        .filter(|r| !r.ok())
+        .map(|r| {
+            format!(
+                "{}: {:.6e} against {:.6e} (error {:.4}, tolerance {})",
+                r.name,
+                r.value,
+                r.reference,
+                r.error(),
+                r.tol
+            )
+        })
+        .collect()
+}
+
+/// Markdown table: metric, reference, then per new run value and error (pass/FAIL).
+pub fn table(reference: &RunMetrics, new: &[RunMetrics]) -> String {
+    let mut s = format!("| metric | {} |", reference.label);
+    let mut sep = String::from("| --- | --- |");
+    for n in new {
+        s += &format!(" {} | error |", n.label);
+        sep += " --- | --- |";
+    }
+    s += "\n";
+    s += &sep;
+    s += "\n";
+    let all: Vec<Vec<Row>> = new.iter().map(|n| rows(reference, n)).collect();
+    for (k, r0) in all[0].iter().enumerate() {
+        s += &format!("| {} | {:.5e} |", r0.name, r0.reference);
+        for rs in &all {
+            let r = &rs[k];
+            let e = if r.absolute {
+                format!("{:.1} mm", r.error() * 1e3)
+            } else {
+                format!("{:.2} %", 100.0 * r.error())
+            };
+            s += &format!(
+                " {:.5e} | {e}{} |",
+                r.value,
+                if r.ok() { "" } else { " FAIL" }
+            );
+        }
+        s += "\n";
+    }
+    let fails: usize = all
+        .iter()
+        .map(|rs| rs.iter().filter(|r| !r.ok()).count())
+        .sum();
+    s += &format!(
+        "\n{} comparisons, {fails} outside tolerance; wall time: {} {:.0} s",
+        all.iter().map(|r| r.len()).sum::<usize>(),
+        reference.label,
+        reference.wall_s
+    );
+    for n in new {
+        s += &format!(", {} {:.0} s", n.label, n.wall_s);
+    }
+    s += "\n";
+    s
+}
+
+/// `fmu_build accuracy ...`
+pub fn accuracy(args: &[String], resources: &Path) -> Result<(), String> {
+    match args.first().map(String::as_str) {
+        Some("run") => {
+            let mut p = Params::default();
+            let mut stop = None;
+            let mut scale = 1.0;
+            let mut out = None;
+            let mut label = None;
+            let mut i = 1;
+            let value = |i: usize| crate::option_value(args, i);
+            while i < args.len() {
+                match args[i].as_str() {
+                    "--step" => {
+                        p.solver.step = value(i)?.parse().map_err(|e| format!("--step: {e}"))?;
+                        i += 1;
+                    }
+                    "--coupling" => {
+                        p.solver.coupling = locotrackwear::params::coupling_from_name(value(i)?)
+                            .ok_or_else(|| format!("--coupling: unknown {}", value(i).unwrap()))?;
+                        i += 1;
+                    }
+                    "--stop-time" => {
+                        stop = Some(
+                            value(i)?
+                                .parse::<f64>()
+                                .map_err(|e| format!("--stop-time: {e}"))?,
+                        );
+                        i += 1;
+                    }
+                    "--length-scale" => {
+                        scale = value(i)?
+                            .parse()
+                            .map_err(|e| format!("--length-scale: {e}"))?;
+                        i += 1;
+                    }
+                    "--mileage-factor" => {
+                        p.wear.mileage_factor = value(i)?
+                            .parse()
+                            .map_err(|e| format!("--mileage-factor: {e}"))?;
+                        i += 1;
+                    }
+                    "--out" => {
+                        out = Some(value(i)?.to_string());
+                        i += 1;
+                    }
+                    "--label" => {
+                        label = Some(value(i)?.to_string());
+                        i += 1;
+                    }
+                    "--rigid" => p.track.flexible = false,
+                    "--fixed" => p.wear.update_strategy = 0,
+                    "--guard" => {
+                        let (step, coupling) = (p.solver.step, p.solver.coupling);
+                        p = guard_params();
+                        p.solver.step = step;
+                        p.solver.coupling = coupling;
+                        stop = stop.or(Some(GUARD_STOP_TIME));
+                    }
+                    other => return Err(format!("accuracy run: unknown option {other}")),
+                }
+                i += 1;
+            }
+            {
+                let l = &mut p.layout;
+                for x in [
+                    &mut l.tangent_in,
+                    &mut l.transition_in,
+                    &mut l.circular,
+                    &mut l.transition_out,
+                    &mut l.tangent_out,
+                ] {
+                    *x *= scale;
+                }
+            }
+            locotrackwear::variables::validate_params(&p)?;
+            let stop = stop.unwrap_or(p.layout.total_length() / p.vehicle.speed);
+            let label = label.unwrap_or_else(|| {
+                format!(
+                    "{}-{:e}-{}-{}",
+                    coupling_name(&p),
+                    p.solver.step,
+                    if p.track.flexible { "flex" } else { "rigid" },
+                    if p.wear.update_strategy == 1 {
+                        "rev"
+                    } else {
+                        "fixed"
+                    }
+                )
+            });
+            let m = run_metrics(p, stop, resources, &label, true)?;
+            let json = serde_json::to_string_pretty(&m).map_err(|e| e.to_string())?;
+            match out {
+                Some(f) => {
+                    if let Some(d) = Path::new(&f).parent() {
+                        std::fs::create_dir_all(d).map_err(|e| format!("{}: {e}", d.display()))?;
+                    }
+                    std::fs::write(&f, json).map_err(|e| format!("{f}: {e}"))?;
+                    println!("accuracy: {label}: {:.0} s wall; wrote {f}", m.wall_s);
+                }
+                None => println!("{json}"),
+            }
+            Ok(())
+        }
+        Some("compare") => {
+            if args.len() < 3 {
+                return Err("accuracy compare REF.json NEW.json [NEW.json...]".into());
+            }
+            let read = |f: &String| -> Result<RunMetrics, String> {
+                let t = std::fs::read_to_string(f).map_err(|e| format!("{f}: {e}"))?;
+                serde_json::from_str(&t).map_err(|e| format!("{f}: {e}"))
+            };
+            let r = read(&args[1])?;
+            let news = args[2..].iter().map(read).collect::<Result<Vec<_>, _>>()?;
+            print!("{}", table(&r, &news));
+            let n: usize = news.iter().map(|n| failures(&r, n).len()).sum();
+            if n > 0 {
+                return Err(format!("accuracy compare: {n} comparisons outside tolerance"));
+            }
+            Ok(())
+        }
+        _ => Err("usage: accuracy run [options] | accuracy compare REF.json NEW.json...".into()),
+    }
+}
+
+/// The shortened guard case of `make test`: R300 with 142 mm cant, 5 m tangent, 40 m
+/// transition (3.6 mm/m cant gradient), 50 m of arc at 60 km/h, run for
+/// [`GUARD_STOP_TIME`] (the leading wheelset stays inside the arc), flexible track,
+/// irregularities, `per_revolution` wear with a mileage factor of 50, so that the flange root
+/// of the leading outer wheel is worn (tens of um) while it runs in flange contact.
+pub fn guard_params() -> Params {
+    let mut p = Params::default();
+    let l = &mut p.layout;
+    l.tangent_in = 5.0;
+    l.transition_in = 40.0;
+    l.circular = 50.0;
+    l.transition_out = 0.0;
+    l.tangent_out = 0.0;
+    p.wear.mileage_factor = 50.0;
+    p
+}
+
+/// Simulated time of the guard case (s): the car body centre travels 85 m, the leading
+/// wheelset (5.7 m ahead) stays 4 m short of the end of the arc.
+pub const GUARD_STOP_TIME: f64 = 85.0 / (60.0 / 3.6);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn resources() -> std::path::PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("resources")
+    }
+
+    #[test]
+    fn sliding_mean_of_a_step() {
+        let x = [0.0, 0.0, 1.0, 1.0, 1.0, 0.0];
+        assert_eq!(max_sliding_mean(&x, 3), 1.0);
+        assert!((max_sliding_mean(&x, 4) - 0.75).abs() < 1e-15);
+        assert_eq!(max_sliding_mean(&x, 100), 0.5);
+    }
+
+    #[test]
+    fn a_changed_metric_fails_its_tolerance() {
+        let mut r = RunMetrics {
+            flexible: true,
+            wheels: vec![
+                WheelMetrics {
+                    wear_area: 1e-6,
+                    wear_depth_max: 1e-5,
+                    wear_depth_place: 0.03,
+                    q_max: 5e4,
+                    qp_2m_max: 0.5,
+                    qp_max: 0.8,
+                    p_min: 9e4,
+                    p_max: 1.3e5,
+                };
+                8
+            ],
+            rail_lat_max: 1e-3,
+            gauge_widening_max: 2e-3,
+            rail_roll_max: 5e-3,
+            ..RunMetrics::default()
+        };
+        assert!(failures(&r, &r).is_empty());
+        let mut n = r.clone();
+        n.wheels[3].q_max *= 1.06;
+        n.wheels[0].wear_depth_place += 2e-3;
+        n.rail_roll_max *= 0.94;
+        let f = failures(&r, &n);
+        assert_eq!(f.len(), 3, "{f:?}");
+        assert!(f[0].starts_with("ws1 L place") && f[1].starts_with("ws2 R max Q"));
+        r.wheels[3].q_max *= 1.04;
+        assert_eq!(failures(&r, &n).len(), 2);
+    }
+
+    /// Issue 10's guard: the implicit coupling at its default step gives the explicit
+    /// coupling's converged answer (h = 2.5e-5 s) on a short R300 case with a worn flange
+    /// root in flange contact on flexible track.
+    #[test]
+    fn implicit_default_matches_converged_explicit_on_worn_flange_root() {
+        let p = guard_params();
+        let stop = GUARD_STOP_TIME;
+        let mut pe = p.clone();
+        pe.solver.coupling = locotrackwear::params::COUPLING_EXPLICIT;
+        pe.solver.step = 2.5e-5;
+        let mut pi = p;
+        pi.solver.coupling = locotrackwear::params::COUPLING_IMPLICIT;
+        pi.solver.step = Params::default().solver.step;
+        let (ie, ii) = std::thread::scope(|s| {
+            let e = s.spawn(|| run_metrics(pe, stop, &resources(), "explicit-2.5e-5", false));
+            let i = s.spawn(|| run_metrics(pi, stop, &resources(), "implicit-default", false));
+            (e.join().unwrap(), i.join().unwrap())
+        });
+        let (e, i) = (ie.unwrap(), ii.unwrap());
+        println!("{}", table(&e, std::slice::from_ref(&i)));
+        // the case does what it is for: flange contact (Q/P of the leading outer wheel) and a
+        // worn flange root (wear beyond the taping-line region)
+        let lead = &e.wheels[0];
+        assert!(lead.qp_max > 0.4, "no flange contact: Q/P {}", lead.qp_max);
+        assert!(
+            lead.wear_depth_place > 0.025 && lead.wear_depth_max > 5e-6,
+            "flange root not worn: {} m deep at {} m",
+            lead.wear_depth_max,
+            lead.wear_depth_place
+        );
+        let f = failures(&e, &i);
+        assert!(
+            f.is_empty(),
+            "implicit coupling off the converged answer:\n{}",
+            f.join("\n")
+        );
+    }
+}

@@ -1,0 +1,698 @@
+//! The wheel/rail coupling: contact search, normal contact, creepages, FASTSIM and the online
+//! wear increment of every wheel, and the loads on the wheelsets and the rails.
+//!
+//! # One evaluation (every internal step, at the predicted state of t_{n+1})
+//! For each wheel: the rail pose at the wheel (elastic motion from the track plus the
+//! irregularity, a rigid shift of the rail section), the contact search on the current wheel
+//! and rail profiles, Zhai's Hertz law `N = (delta / G)^(3/2)` with contact damping
+//! `N = max(0, N_H - c_n v_n)`, the Hertz ellipse, the creepages, FASTSIM (creep forces and
+//! the per-cell traction and slip) and the wear increment from those same cells. The force of
+//! the rail on the wheel is summed into the wheelset load (about the wheelset centre), its
+//! opposite is a rail load `(f_y, f_z, m_x)` at the contact's track position.
+//!
+//! # Explicit coupling (`solver.coupling = 0`, the reference)
+//! The rail pose is the track's prediction of t_{n+1}, in which the wheel loads are
+//! extrapolated from t_{n-1}, t_n; the normal force follows from the searched penetration.
+//! Stable and converged only at small steps on flexible track (flange contact with a worn
+//! root: h = 2.5e-5 s), because the light local rail modes and the stiff contact form an
+//! explicit loop.
+//!
+//! # Implicit coupling (`solver.coupling = 1`, the default)
+//! Over one step the rails are linear and integrated exactly per mode, with the wheel part of
+//! their forcing ramping from its t_n value to the unknown t_{n+1} value. The rail motion of
+//! t_{n+1} under the wheel loads `L_j` of t_{n+1} is therefore affine:
+//! `u_i = u*_i + sum_j C(s_i, s_j) L_j` per family (lateral, vertical, roll), with the point
+//! compliance `C` of the step ([`crate::track::rigid::Track::point_compliance`]; zero on rigid
+//! track, where both schemes are the same). Per rail, the normal forces of all its contacts
+//! (up to 4 wheels x [`MAX_CONTACTS`]) solve
+//! `delta_c = b_c - sum_d K_cd N_d(delta_d)`, `N_c = H(delta_c)`,
+//! with `K_cd = sum_f a_c,f C_f(w_c, w_d) a_d,f` and `a_c` the rail load per unit normal force
+//! (the same vector gives the penetration change per rail displacement, `d delta / du = -a`);
+//! `b_c` is the searched penetration corrected for the difference between the loads of the
+//! search pose and the solution. The unknowns are the penetrations; Newton's method on
+//! `delta - b + K H(delta) = 0` (convex, increasing) starts at `delta = b` and converges
+//! monotonically (tolerance 1e-12 m, at most [`MAX_NEWTON`] iterations). The search runs once
+//! per step at the pose `u* + C L_n` (last step's loads), so the linearisation point is
+//! within the load change of one step. The creep forces load the rail with their t_n value in
+//! the solve and with their t_{n+1} value in the track (a one-step lag in the tangential
+//! direction only).
+//!
+//! # Rail velocity in the creepages (named simplification)
+//! The rail velocities entering the creepages and the normal relative velocity are passed
+//! through a first-order low-pass with cut-off [`RAIL_VELOCITY_CUTOFF`] (150 Hz): coupled
+//! through the creepages, the lateral creep coefficient `G a b C22 / V` ~ 5.5e5 N s/m acts as
+//! a stiff damper on the rail's light local modes (about 20 kg of modal mass at a point with
+//! the default 60 lateral modes), which explicit coupling cannot carry. The filter input is
+//! the rail velocity of the step's prediction (with the implicit coupling: the free response
+//! plus the response to last step's loads). Displacements are not filtered.
+//!
+//! # Contact damping (named addition)
+//! Zhai's model has no damping in the normal contact; `c_n = contact.normal_damping`
+//! (default 1e5 N s/m, assumed, about 3 % of critical for the unsprung mass on the Hertz
+//! spring) removes a growing 140 Hz vertical oscillation of the leading wheelset in
+//! flange-root contact (see `docs/contact.md`). `contact.normal_damping = 0` gives the
+//! undamped model.
+
+// Index loops over wheels and families read closer to the equations.
+#![allow(clippy::needless_range_loop)]
+
+use crate::contact::creepage::{creepages_and_normal_velocity, Creepage, WheelsetKinematics};
+use crate::contact::fastsim::Fastsim;
+use crate::contact::geometry::WheelRailGeometry;
+use crate::contact::hertz;
+use crate::contact::profile::WheelProfile;
+use crate::contact::{ContactPoint, ContactSet, RailPose, WheelsetPose, MAX_CONTACTS};
+use crate::frame::Side;
+use crate::params::{Params, COUPLING_IMPLICIT};
+use crate::track::irregularity::{Irregularity, IrregularitySample};
+use crate::track::rigid::Track;
+use crate::track::{PointCompliance, RailKinematics, WheelRailLoad};
+use crate::vehicle::{dof, BodyFrame, WheelsetLoad, NBODY};
+use crate::wear::WearModel;
+use nalgebra::{SMatrix, SVector};
+use serde::{Deserialize, Serialize};
+
+/// Cut-off frequency (Hz) of the first-order low-pass filter applied to the rail velocities
+/// that enter the creepages; see the module docs.
+pub const RAIL_VELOCITY_CUTOFF: f64 = 150.0;
+/// Length over which the irregularities are faded in after the start (m).
+pub const IRREGULARITY_RAMP: f64 = 10.0;
+/// Number of wheels.
+pub const NWHEEL: usize = 8;
+/// Most contacts on one rail (four wheels).
+const RAIL_CONTACTS: usize = 4 * MAX_CONTACTS;
+/// Iteration limit of the implicit normal-contact solve.
+pub const MAX_NEWTON: usize = 30;
+
+/// Index of wheel `side` of wheelset `ws` (0..4).
+pub fn wheel_index(ws: usize, side: Side) -> usize {
+    2 * ws + side.index()
+}
+
+/// One solved contact patch of the current step.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct ContactResult {
+    pub point: ContactPoint,
+    /// Normal force (N), semi-axes (m).
+    pub normal: f64,
+    pub a: f64,
+    pub b: f64,
+    /// Creepages (-, -, 1/m).
+    pub xi_x: f64,
+    pub xi_y: f64,
+    pub phi: f64,
+    /// FASTSIM forces on the wheel in the contact frame (N) and spin moment (N m).
+    pub fx: f64,
+    pub fy: f64,
+    pub mz: f64,
+}
+
+/// Contact state of one wheel in the current step.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct WheelContact {
+    pub count: usize,
+    pub contacts: [ContactResult; MAX_CONTACTS],
+    /// Resultant force of the rail on the wheel, track frame (N).
+    pub force: [f64; 3],
+    /// Rail pose at the wheel (elastic + irregularity) at the solution.
+    pub rail: RailPose,
+    /// Wear number T gamma (N).
+    pub wear_number: f64,
+}
+
+/// Wall-clock time spent in each part of the coupled step (benchmark instrumentation; off by
+/// default, not part of the FMU state).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct StepTimings {
+    /// Internal steps timed.
+    pub steps: u64,
+    /// Seconds in contact search (+ creepages), FASTSIM + wear, the implicit normal-contact
+    /// solve (with the point compliance), track, vehicle.
+    pub contact_search: f64,
+    pub fastsim_wear: f64,
+    pub coupling_solve: f64,
+    pub track: f64,
+    pub vehicle: f64,
+}
+
+/// The vehicle state the coupling reads (predicted state of t_{n+1}).
+pub struct VehicleState<'a> {
+    /// DOF displacements and velocities (see `vehicle::dof`).
+    pub x: &'a [f64],
+    pub v: &'a [f64],
+    /// Contact reference height of each wheelset (static equilibrium).
+    pub z_ref: &'a [f64; 4],
+    /// Body offsets along the track from the car body centre and their track frames.
+    pub offsets: &'a [f64; NBODY],
+    pub frames: &'a [BodyFrame; NBODY],
+    /// Track position of the car body centre (m).
+    pub s_centre: f64,
+}
+
+/// A searched contact waiting for its normal force (implicit coupling), struct of arrays.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+struct Pending {
+    count: usize,
+    point: [ContactPoint; RAIL_CONTACTS],
+    wheelset: [usize; RAIL_CONTACTS],
+    creep: [Creepage; RAIL_CONTACTS],
+    vn: [f64; RAIL_CONTACTS],
+    g: [f64; RAIL_CONTACTS],
+    /// Rail load per unit normal force (f_y, f_z, m_x).
+    unit_load: [[f64; 3]; RAIL_CONTACTS],
+    /// Penetration at the solution.
+    delta: [f64; RAIL_CONTACTS],
+}
+
+/// The wheel/rail coupling of the locomotive's eight wheels.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct WheelRail {
+    geometry: WheelRailGeometry,
+    fastsim: Fastsim,
+    profiles: Vec<WheelProfile>,
+    g_hertz_nominal: f64,
+    implicit: bool,
+    contact_set: ContactSet,
+    wheels: [WheelContact; NWHEEL],
+    /// Low-pass filtered rail velocities (vy, vz, roll rate) at each wheel.
+    rail_vel_filtered: [[f64; 3]; NWHEEL],
+    loads: Vec<WheelRailLoad>,
+    /// Rail loads (f_y, f_z, m_x) of each wheel in the last step: all forces and their
+    /// tangential part (implicit coupling).
+    load_prev: [[f64; 3]; NWHEEL],
+    load_prev_t: [[f64; 3]; NWHEEL],
+    /// Searched contacts per rail (implicit coupling; scratch).
+    pending: [Pending; 2],
+    /// Search pose and its correction per wheel (implicit coupling; scratch).
+    search_rail: [RailPose; NWHEEL],
+    guess: [[f64; 3]; NWHEEL],
+}
+
+/// Zhai's G at the contact's rolling radius (`nominal` when it has none).
+fn zhai_g_at(cp: &ContactPoint, p: &Params, nominal: f64) -> f64 {
+    if cp.rolling_radius > 0.0 {
+        hertz::zhai_g(cp.rolling_radius, p.contact.hertz_conical)
+    } else {
+        nominal
+    }
+}
+
+/// Zhai's Hertz force with contact damping `max(0, N_H - damping)`, zero out of contact.
+#[inline]
+fn normal_with_damping(delta: f64, g: f64, damping: f64) -> f64 {
+    let nh = hertz::normal_force(delta, g);
+    if nh > 0.0 {
+        (nh - damping).max(0.0)
+    } else {
+        0.0
+    }
+}
+
+/// Rail load per unit normal force of contact `cp` on `side` (f_y, f_z, m_x).
+fn unit_normal_load(side: Side, cp: &ContactPoint) -> [f64; 3] {
+    let (sd, cd) = cp.angle.sin_cos();
+    let (fy, fz) = (side.sigma() * sd, -cd);
+    [fy, fz, cp.rail_lever_y * fz - cp.rail_lever_z * fy]
+}
+
+impl WheelRail {
+    /// The coupling for `params`, every wheel starting with `wheel`.
+    pub fn new(params: &Params, geometry: WheelRailGeometry, wheel: WheelProfile) -> Self {
+        let c = &params.contact;
+        WheelRail {
+            geometry,
+            fastsim: Fastsim::new(c.fastsim_nx as usize, c.fastsim_ny as usize),
+            profiles: vec![wheel; NWHEEL],
+            g_hertz_nominal: hertz::zhai_g(params.vehicle.r0, c.hertz_conical),
+            implicit: params.solver.coupling == COUPLING_IMPLICIT && params.track.flexible,
+            contact_set: ContactSet::default(),
+            wheels: [WheelContact::default(); NWHEEL],
+            rail_vel_filtered: [[0.0; 3]; NWHEEL],
+            loads: Vec::with_capacity(NWHEEL * MAX_CONTACTS),
+            load_prev: [[0.0; 3]; NWHEEL],
+            load_prev_t: [[0.0; 3]; NWHEEL],
+            pending: [Pending::default(); 2],
+            search_rail: [RailPose::default(); NWHEEL],
+            guess: [[0.0; 3]; NWHEEL],
+        }
+    }
+
+    /// `true` when the normal contact is solved implicitly with the rail compliance.
+    pub fn is_implicit(&self) -> bool {
+        self.implicit
+    }
+
+    /// The rail loads of the last evaluation.
+    pub fn loads(&self) -> &[WheelRailLoad] {
+        &self.loads
+    }
+
+    /// Contact state of wheel `wi` (see [`wheel_index`]).
+    pub fn wheel(&self, wi: usize) -> &WheelContact {
+        &self.wheels[wi]
+    }
+
+    /// Current profile of wheel `wi`.
+    pub fn profile(&self, wi: usize) -> &WheelProfile {
+        &self.profiles[wi]
+    }
+
+    /// Replaces the profile of wheel `wi` (wear update).
+    pub fn set_profile(&mut self, wi: usize, profile: WheelProfile) {
+        self.profiles[wi] = profile;
+    }
+
+    /// Contact forces of every wheel at the predicted state `vs`, written into the wheel
+    /// contacts and the rail loads; returns the wheelset resultants. `step = Some((h, wear))`
+    /// in a dynamic step of size h (filter update, implicit solve, wear accumulation into
+    /// `wear` when given); `None` evaluates the static state (initialisation).
+    pub fn forces(
+        &mut self,
+        p: &Params,
+        vs: &VehicleState,
+        irregularity: &Irregularity,
+        track: &mut Track,
+        mut step: Option<(f64, Option<&mut WearModel>)>,
+        timing: &mut Option<StepTimings>,
+    ) -> [WheelsetLoad; 4] {
+        let dt = step.as_ref().map(|s| s.0);
+        let implicit = self.implicit && dt.is_some();
+        let speed = p.vehicle.speed;
+        let irr_weight = if p.irregularity.enabled {
+            (vs.s_centre / IRREGULARITY_RAMP).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let t_solve = timing.map(|_| std::time::Instant::now());
+        let s_w: [f64; 4] = std::array::from_fn(|w| vs.s_centre + vs.offsets[3 + w]);
+        let pc = if implicit {
+            track.point_compliance(&s_w)
+        } else {
+            PointCompliance::default()
+        };
+        let (comp, comp_v) = (&pc.disp, &pc.vel);
+        if implicit {
+            // pose correction of the search: last step's loads through this step's compliance
+            for wi in 0..NWHEEL {
+                let (w, r) = (wi / 2, wi % 2);
+                let mut du = [0.0; 3];
+                for (f, d) in du.iter_mut().enumerate() {
+                    for w2 in 0..4 {
+                        *d += comp[f][w][w2] * self.load_prev[2 * w2 + r][f];
+                    }
+                }
+                self.guess[wi] = du;
+            }
+        }
+        if let (Some(t0), Some(tm)) = (t_solve, timing.as_mut()) {
+            tm.coupling_solve += t0.elapsed().as_secs_f64();
+        }
+        self.loads.clear();
+        self.pending[0].count = 0;
+        self.pending[1].count = 0;
+        let mut result = [WheelsetLoad::default(); 4];
+        for w in 0..4 {
+            let i0 = dof::wheelset(w);
+            let pose = WheelsetPose {
+                y: vs.x[i0 + 1],
+                z: vs.x[i0 + 2] + vs.z_ref[w],
+                roll: vs.x[i0 + 3],
+                yaw: vs.x[i0 + 5],
+            };
+            let kin = WheelsetKinematics {
+                pose,
+                vx: vs.v[i0],
+                vy: vs.v[i0 + 1],
+                vz: vs.v[i0 + 2],
+                roll_rate: vs.v[i0 + 3],
+                yaw_rate: vs.v[i0 + 5],
+                spin: speed / p.vehicle.r0 + vs.v[i0 + 4],
+                speed,
+                kappa: vs.frames[3 + w].kappa,
+            };
+            let irr = if irr_weight > 0.0 {
+                let sample = irregularity.at(s_w[w]);
+                IrregularitySample {
+                    left_z: irr_weight * sample.left_z,
+                    right_z: irr_weight * sample.right_z,
+                    left_y: irr_weight * sample.left_y,
+                    right_y: irr_weight * sample.right_y,
+                }
+            } else {
+                IrregularitySample::default()
+            };
+            for side in Side::BOTH {
+                let wi = wheel_index(w, side);
+                let mut rk_raw: RailKinematics = track.rail_at(side, s_w[w]);
+                if implicit {
+                    let du = self.guess[wi];
+                    rk_raw.y += du[0];
+                    rk_raw.z += du[1];
+                    rk_raw.roll += du[2];
+                    let r = side.index();
+                    let mut dv = [0.0; 3];
+                    for (f, d) in dv.iter_mut().enumerate() {
+                        for w2 in 0..4 {
+                            *d += comp_v[f][w][w2] * self.load_prev[2 * w2 + r][f];
+                        }
+                    }
+                    rk_raw.vy += dv[0];
+                    rk_raw.vz += dv[1];
+                    rk_raw.roll_rate += dv[2];
+                }
+                // low-pass filtered rail velocity for the creepages (module docs)
+                let fv = &mut self.rail_vel_filtered[wi];
+                if let Some(dt) = dt {
+                    let tau = 1.0 / (2.0 * std::f64::consts::PI * RAIL_VELOCITY_CUTOFF);
+                    let beta = dt / (tau + dt);
+                    fv[0] += beta * (rk_raw.vy - fv[0]);
+                    fv[1] += beta * (rk_raw.vz - fv[1]);
+                    fv[2] += beta * (rk_raw.roll_rate - fv[2]);
+                }
+                let rk = RailKinematics {
+                    vy: fv[0],
+                    vz: fv[1],
+                    roll_rate: fv[2],
+                    ..rk_raw
+                };
+                let (iy, iz) = match side {
+                    Side::Left => (irr.left_y, irr.left_z),
+                    Side::Right => (irr.right_y, irr.right_z),
+                };
+                let rail = RailPose {
+                    y: rk.y + iy,
+                    z: rk.z + iz,
+                    roll: rk.roll,
+                };
+                let t_search = timing.map(|_| std::time::Instant::now());
+                self.geometry.search(
+                    side,
+                    &self.profiles[wi],
+                    &pose,
+                    &rail,
+                    &mut self.contact_set,
+                );
+                let wc = &mut self.wheels[wi];
+                wc.count = 0;
+                wc.force = [0.0; 3];
+                wc.rail = rail;
+                wc.wear_number = 0.0;
+                if implicit {
+                    self.search_rail[wi] = rail;
+                    let pend = &mut self.pending[side.index()];
+                    for cp in self.contact_set.as_slice() {
+                        let (cr, vn) = creepages_and_normal_velocity(side, cp, &kin, &rk);
+                        let k = pend.count;
+                        pend.point[k] = *cp;
+                        pend.wheelset[k] = w;
+                        pend.creep[k] = cr;
+                        pend.vn[k] = vn;
+                        pend.g[k] = zhai_g_at(cp, p, self.g_hertz_nominal);
+                        pend.unit_load[k] = unit_normal_load(side, cp);
+                        pend.count += 1;
+                    }
+                    if let (Some(t0), Some(tm)) = (t_search, timing.as_mut()) {
+                        tm.contact_search += t0.elapsed().as_secs_f64();
+                    }
+                    continue;
+                }
+                if let (Some(t0), Some(tm)) = (t_search, timing.as_mut()) {
+                    tm.contact_search += t0.elapsed().as_secs_f64();
+                }
+                for k in 0..self.contact_set.count {
+                    let cp = self.contact_set.points[k];
+                    let g = zhai_g_at(&cp, p, self.g_hertz_nominal);
+                    let normal_el = hertz::normal_force(cp.penetration, g);
+                    if normal_el <= 0.0 {
+                        continue;
+                    }
+                    // contact damping (module docs); the normal force never pulls
+                    let (cr, vn): (Creepage, f64) =
+                        creepages_and_normal_velocity(side, &cp, &kin, &rk);
+                    let normal = (normal_el - p.contact.normal_damping * vn).max(0.0);
+                    if normal <= 0.0 {
+                        continue;
+                    }
+                    let wear = step.as_mut().and_then(|s| s.1.as_deref_mut());
+                    let at = (w, s_w[w]);
+                    self.patch(p, side, at, &cp, normal, &cr, dt, wear, timing, &mut result);
+                }
+            }
+        }
+        if implicit {
+            self.solve_implicit(p, comp, timing);
+            for r in 0..2 {
+                let side = Side::BOTH[r];
+                for k in 0..self.pending[r].count {
+                    let pend = &self.pending[r];
+                    let (cp, w, cr, vn, g) = (
+                        pend.point[k],
+                        pend.wheelset[k],
+                        pend.creep[k],
+                        pend.vn[k],
+                        pend.g[k],
+                    );
+                    let delta = pend.delta[k];
+                    let normal = normal_with_damping(delta, g, p.contact.normal_damping * vn);
+                    if normal <= 0.0 {
+                        continue;
+                    }
+                    let cp = ContactPoint {
+                        penetration: delta,
+                        ..cp
+                    };
+                    let wear = step.as_mut().and_then(|s| s.1.as_deref_mut());
+                    let at = (w, s_w[w]);
+                    self.patch(p, side, at, &cp, normal, &cr, dt, wear, timing, &mut result);
+                }
+            }
+            // this step's loads for the next step's search pose
+            self.load_prev = [[0.0; 3]; NWHEEL];
+            self.load_prev_t = [[0.0; 3]; NWHEEL];
+            for wi in 0..NWHEEL {
+                let wc = &self.wheels[wi];
+                let side = Side::BOTH[wi % 2];
+                for c in &wc.contacts[..wc.count] {
+                    let a = unit_normal_load(side, &c.point);
+                    let (sd, cd) = c.point.angle.sin_cos();
+                    let (ty, tz) = (-c.fy * cd, -c.fy * side.sigma() * sd);
+                    let t = [
+                        ty,
+                        tz,
+                        c.point.rail_lever_y * tz - c.point.rail_lever_z * ty,
+                    ];
+                    for f in 0..3 {
+                        self.load_prev[wi][f] += c.normal * a[f] + t[f];
+                        self.load_prev_t[wi][f] += t[f];
+                    }
+                }
+            }
+        }
+        result
+    }
+
+    /// The implicit normal-contact solve of both rails (module docs): writes `delta` of every
+    /// pending contact and the solution's rail pose into the wheel contacts.
+    fn solve_implicit(
+        &mut self,
+        p: &Params,
+        comp: &[[[f64; 4]; 4]; 3],
+        timing: &mut Option<StepTimings>,
+    ) {
+        let t0 = timing.map(|_| std::time::Instant::now());
+        let c_n = p.contact.normal_damping;
+        for r in 0..2 {
+            let pend = &mut self.pending[r];
+            let n = pend.count;
+            if n == 0 {
+                continue;
+            }
+            // b_c: searched penetration, corrected for the tangential loads of the last step
+            // (held) against the full loads of the search pose
+            let mut k_mat = SMatrix::<f64, RAIL_CONTACTS, RAIL_CONTACTS>::zeros();
+            let mut b = SVector::<f64, RAIL_CONTACTS>::zeros();
+            for c in 0..n {
+                let (wc, ac) = (pend.wheelset[c], pend.unit_load[c]);
+                let mut du = [0.0; 3];
+                for (f, d) in du.iter_mut().enumerate() {
+                    for w2 in 0..4 {
+                        *d += comp[f][wc][w2] * self.load_prev_t[2 * w2 + r][f];
+                    }
+                    *d -= self.guess[2 * wc + r][f];
+                }
+                b[c] = pend.point[c].penetration - (ac[0] * du[0] + ac[1] * du[1] + ac[2] * du[2]);
+                for d in 0..n {
+                    let (wd, ad) = (pend.wheelset[d], pend.unit_load[d]);
+                    k_mat[(c, d)] = (0..3).map(|f| ac[f] * comp[f][wc][wd] * ad[f]).sum();
+                }
+            }
+            // Newton on F(delta) = delta - b + K N(delta), from delta = b
+            let mut delta = b;
+            for _ in 0..MAX_NEWTON {
+                let mut force = SVector::<f64, RAIL_CONTACTS>::zeros();
+                let mut slope = SVector::<f64, RAIL_CONTACTS>::zeros();
+                for c in 0..n {
+                    let (dc, g) = (delta[c], pend.g[c]);
+                    let nh = hertz::normal_force(dc, g);
+                    let nf = nh - c_n * pend.vn[c];
+                    if nh > 0.0 && nf > 0.0 {
+                        force[c] = nf;
+                        slope[c] = 1.5 * (dc / g).sqrt() / g;
+                    }
+                }
+                let res = delta - b + k_mat * force;
+                let mut jac = SMatrix::<f64, RAIL_CONTACTS, RAIL_CONTACTS>::identity();
+                for c in 0..n {
+                    for d in 0..n {
+                        jac[(c, d)] += k_mat[(c, d)] * slope[d];
+                    }
+                }
+                let Some(step) = jac.lu().solve(&res) else {
+                    break;
+                };
+                delta -= step;
+                if (0..n).all(|c| step[c].abs() <= 1e-12) {
+                    break;
+                }
+            }
+            for c in 0..n {
+                pend.delta[c] = delta[c];
+            }
+        }
+        // rail pose at the solution: the search pose with the loads of the solution (normal
+        // forces, last step's tangential loads) instead of the guess
+        let mut load = self.load_prev_t;
+        for r in 0..2 {
+            let pend = &self.pending[r];
+            for c in 0..pend.count {
+                let nf = normal_with_damping(pend.delta[c], pend.g[c], c_n * pend.vn[c]);
+                let (wc, ac) = (pend.wheelset[c], pend.unit_load[c]);
+                for f in 0..3 {
+                    load[2 * wc + r][f] += ac[f] * nf;
+                }
+            }
+        }
+        for wi in 0..NWHEEL {
+            let (w, r) = (wi / 2, wi % 2);
+            let mut du = [0.0; 3];
+            for (f, d) in du.iter_mut().enumerate() {
+                for w2 in 0..4 {
+                    *d += comp[f][w][w2] * load[2 * w2 + r][f];
+                }
+                *d -= self.guess[wi][f];
+            }
+            let s = self.search_rail[wi];
+            self.wheels[wi].rail = RailPose {
+                y: s.y + du[0],
+                z: s.z + du[1],
+                roll: s.roll + du[2],
+            };
+        }
+        if let (Some(t0), Some(tm)) = (t0, timing.as_mut()) {
+            tm.coupling_solve += t0.elapsed().as_secs_f64();
+        }
+    }
+
+    /// One contact patch with its normal force: ellipse, FASTSIM, wear, forces on the wheelset
+    /// and the rail.
+    #[allow(clippy::too_many_arguments)]
+    fn patch(
+        &mut self,
+        p: &Params,
+        side: Side,
+        (w, s_wheel): (usize, f64),
+        cp: &ContactPoint,
+        normal: f64,
+        cr: &Creepage,
+        dt: Option<f64>,
+        wear: Option<&mut WearModel>,
+        timing: &mut Option<StepTimings>,
+        result: &mut [WheelsetLoad; 4],
+    ) {
+        let wi = wheel_index(w, side);
+        let sigma = side.sigma();
+        let ell = hertz::ellipse(
+            normal,
+            0.5 * cp.curv_wheel_long,
+            0.5 * (cp.curv_wheel_lat + cp.curv_rail_lat),
+            p.contact.e,
+            p.contact.nu,
+        );
+        let t_fs = timing.map(|_| std::time::Instant::now());
+        let sol = self.fastsim.solve(
+            ell.a,
+            ell.b,
+            cr,
+            normal,
+            p.contact.friction,
+            p.contact.g_shear,
+            p.contact.nu,
+        );
+        let (fx, fy, mz) = (sol.fx, sol.fy, sol.mz);
+        if let (Some(dt), Some(wear)) = (dt, wear) {
+            if p.wear.enabled {
+                wear.accumulate(
+                    wi,
+                    side,
+                    cp,
+                    self.fastsim.solution(),
+                    p.vehicle.speed,
+                    dt,
+                    p.vehicle.r0,
+                    p.wear.mileage_factor,
+                    p.wear.density,
+                );
+            }
+        }
+        if let (Some(t0), Some(tm)) = (t_fs, timing.as_mut()) {
+            tm.fastsim_wear += t0.elapsed().as_secs_f64();
+        }
+        let wn = WearModel::wear_number(fx, fy, mz, cr.xi_x, cr.xi_y, cr.phi);
+        // force of the rail on the wheel in the track frame
+        let (sd, cd) = cp.angle.sin_cos();
+        let n = [0.0, -sigma * sd, cd];
+        let ty = [0.0, cd, sigma * sd];
+        let f = [fx, normal * n[1] + fy * ty[1], normal * n[2] + fy * ty[2]];
+        let r = [cp.x, cp.y, cp.z];
+        let m = cross(r, f);
+        let wc = &mut self.wheels[wi];
+        let res = &mut result[w];
+        for k in 0..3 {
+            res.f[k] += f[k];
+            res.m[k] += m[k] + mz * n[k];
+            wc.force[k] += f[k];
+        }
+        wc.wear_number += wn;
+        if wc.count < MAX_CONTACTS {
+            wc.contacts[wc.count] = ContactResult {
+                point: *cp,
+                normal,
+                a: ell.a,
+                b: ell.b,
+                xi_x: cr.xi_x,
+                xi_y: cr.xi_y,
+                phi: cr.phi,
+                fx,
+                fy,
+                mz,
+            };
+            wc.count += 1;
+        }
+        self.loads.push(WheelRailLoad {
+            side,
+            s: s_wheel + cp.x,
+            fy: -f[1],
+            fz: -f[2],
+            mx: cp.rail_lever_y * (-f[2]) - cp.rail_lever_z * (-f[1]),
+        });
+    }
+}
+
+#[inline]
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
