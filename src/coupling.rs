@@ -158,8 +158,10 @@ struct Pending {
     creep: [Creepage; RAIL_CONTACTS],
     vn: [f64; RAIL_CONTACTS],
     g: [f64; RAIL_CONTACTS],
-    /// Rail load per unit normal force (f_y, f_z, m_x).
+    /// Rail load per unit normal force (f_y, f_z, m_x): of the normal force alone, and with
+    /// the lateral creep force `kappa N` (kappa of the last step's nearest contact).
     unit_load: [[f64; 3]; RAIL_CONTACTS],
+    unit_load_t: [[f64; 3]; RAIL_CONTACTS],
     /// Penetration at the solution.
     delta: [f64; RAIL_CONTACTS],
 }
@@ -177,10 +179,8 @@ pub struct WheelRail {
     /// Low-pass filtered rail velocities (vy, vz, roll rate) at each wheel.
     rail_vel_filtered: [[f64; 3]; NWHEEL],
     loads: Vec<WheelRailLoad>,
-    /// Rail loads (f_y, f_z, m_x) of each wheel in the last step: all forces and their
-    /// tangential part (implicit coupling).
+    /// Rail loads (f_y, f_z, m_x) of each wheel in the last step (implicit coupling).
     load_prev: [[f64; 3]; NWHEEL],
-    load_prev_t: [[f64; 3]; NWHEEL],
     /// Searched contacts per rail (implicit coupling; scratch).
     pending: [Pending; 2],
     /// Search pose and its correction per wheel (implicit coupling; scratch).
@@ -195,6 +195,13 @@ fn zhai_g_at(cp: &ContactPoint, p: &Params, nominal: f64) -> f64 {
     } else {
         nominal
     }
+}
+
+/// Rail load per unit lateral creep force (on the wheel, contact frame) of contact `cp`.
+fn unit_lateral_creep_load(side: Side, cp: &ContactPoint) -> [f64; 3] {
+    let (sd, cd) = cp.angle.sin_cos();
+    let (fy, fz) = (-cd, -side.sigma() * sd);
+    [fy, fz, cp.rail_lever_y * fz - cp.rail_lever_z * fy]
 }
 
 /// Zhai's Hertz force with contact damping `max(0, N_H - damping)`, zero out of contact.
@@ -230,7 +237,6 @@ impl WheelRail {
             rail_vel_filtered: [[0.0; 3]; NWHEEL],
             loads: Vec::with_capacity(NWHEEL * MAX_CONTACTS),
             load_prev: [[0.0; 3]; NWHEEL],
-            load_prev_t: [[0.0; 3]; NWHEEL],
             pending: [Pending::default(); 2],
             search_rail: [RailPose::default(); NWHEEL],
             guess: [[0.0; 3]; NWHEEL],
@@ -393,6 +399,7 @@ impl WheelRail {
                     &mut self.contact_set,
                 );
                 let wc = &mut self.wheels[wi];
+                let prev = *wc;
                 wc.count = 0;
                 wc.force = [0.0; 3];
                 wc.rail = rail;
@@ -401,6 +408,17 @@ impl WheelRail {
                     self.search_rail[wi] = rail;
                     let pend = &mut self.pending[side.index()];
                     for cp in self.contact_set.as_slice() {
+                        // lateral creep force per normal force of the last step's contact
+                        // nearest on the wheel profile (within 2 mm), else none
+                        let kappa = prev.contacts[..prev.count]
+                            .iter()
+                            .filter(|c| (c.point.s_wheel - cp.s_wheel).abs() < 2e-3)
+                            .min_by(|a, b| {
+                                let da = (a.point.s_wheel - cp.s_wheel).abs();
+                                let db = (b.point.s_wheel - cp.s_wheel).abs();
+                                da.total_cmp(&db)
+                            })
+                            .map_or(0.0, |c| if c.normal > 0.0 { c.fy / c.normal } else { 0.0 });
                         let (cr, vn) = creepages_and_normal_velocity(side, cp, &kin, &rk);
                         let k = pend.count;
                         pend.point[k] = *cp;
@@ -408,7 +426,10 @@ impl WheelRail {
                         pend.creep[k] = cr;
                         pend.vn[k] = vn;
                         pend.g[k] = zhai_g_at(cp, p, self.g_hertz_nominal);
-                        pend.unit_load[k] = unit_normal_load(side, cp);
+                        let a = unit_normal_load(side, cp);
+                        let t = unit_lateral_creep_load(side, cp);
+                        pend.unit_load[k] = a;
+                        pend.unit_load_t[k] = [0, 1, 2].map(|f| a[f] + kappa * t[f]);
                         pend.count += 1;
                     }
                     if let (Some(t0), Some(tm)) = (t_search, timing.as_mut()) {
@@ -468,22 +489,14 @@ impl WheelRail {
             }
             // this step's loads for the next step's search pose
             self.load_prev = [[0.0; 3]; NWHEEL];
-            self.load_prev_t = [[0.0; 3]; NWHEEL];
             for wi in 0..NWHEEL {
                 let wc = &self.wheels[wi];
                 let side = Side::BOTH[wi % 2];
                 for c in &wc.contacts[..wc.count] {
                     let a = unit_normal_load(side, &c.point);
-                    let (sd, cd) = c.point.angle.sin_cos();
-                    let (ty, tz) = (-c.fy * cd, -c.fy * side.sigma() * sd);
-                    let t = [
-                        ty,
-                        tz,
-                        c.point.rail_lever_y * tz - c.point.rail_lever_z * ty,
-                    ];
+                    let t = unit_lateral_creep_load(side, &c.point);
                     for f in 0..3 {
-                        self.load_prev[wi][f] += c.normal * a[f] + t[f];
-                        self.load_prev_t[wi][f] += t[f];
+                        self.load_prev[wi][f] += c.normal * a[f] + c.fy * t[f];
                     }
                 }
             }
@@ -513,16 +526,10 @@ impl WheelRail {
             let mut b = SVector::<f64, RAIL_CONTACTS>::zeros();
             for c in 0..n {
                 let (wc, ac) = (pend.wheelset[c], pend.unit_load[c]);
-                let mut du = [0.0; 3];
-                for (f, d) in du.iter_mut().enumerate() {
-                    for w2 in 0..4 {
-                        *d += comp[f][wc][w2] * self.load_prev_t[2 * w2 + r][f];
-                    }
-                    *d -= self.guess[2 * wc + r][f];
-                }
-                b[c] = pend.point[c].penetration - (ac[0] * du[0] + ac[1] * du[1] + ac[2] * du[2]);
+                let du = self.guess[2 * wc + r];
+                b[c] = pend.point[c].penetration + (ac[0] * du[0] + ac[1] * du[1] + ac[2] * du[2]);
                 for d in 0..n {
-                    let (wd, ad) = (pend.wheelset[d], pend.unit_load[d]);
+                    let (wd, ad) = (pend.wheelset[d], pend.unit_load_t[d]);
                     k_mat[(c, d)] = (0..3).map(|f| ac[f] * comp[f][wc][wd] * ad[f]).sum();
                 }
             }
@@ -561,12 +568,12 @@ impl WheelRail {
         }
         // rail pose at the solution: the search pose with the loads of the solution (normal
         // forces, last step's tangential loads) instead of the guess
-        let mut load = self.load_prev_t;
+        let mut load = [[0.0; 3]; NWHEEL];
         for r in 0..2 {
             let pend = &self.pending[r];
             for c in 0..pend.count {
                 let nf = normal_with_damping(pend.delta[c], pend.g[c], c_n * pend.vn[c]);
-                let (wc, ac) = (pend.wheelset[c], pend.unit_load[c]);
+                let (wc, ac) = (pend.wheelset[c], pend.unit_load_t[c]);
                 for f in 0..3 {
                     load[2 * wc + r][f] += ac[f] * nf;
                 }
