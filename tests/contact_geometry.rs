@@ -11,12 +11,18 @@ use locotrackwear::frame::Side;
 use locotrackwear::params::{ContactParams, TrackParams};
 use std::path::PathBuf;
 
+/// A reference file of `tests/data/` (sources and licences: `tests/data/README.md`).
 fn data(rel: &str) -> PathBuf {
     let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/data")
+        .join("tests/data")
         .join(rel);
     assert!(p.exists(), "reference data missing: {}", p.display());
     p
+}
+
+/// The S1002 source table as shipped in the FMU's resources (`fmu_build/resources/`).
+fn shipped_s1002_csv() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu_build/resources/S1002_wheel.csv")
 }
 
 fn default_pair() -> (WheelProfile, RailProfile) {
@@ -55,7 +61,7 @@ fn read_cols(path: &PathBuf) -> Vec<Vec<f64>> {
 /// EN 15302 wheel file (y from the taping line, negative towards the flange; z = -r) converted
 /// to the shipped CSV frame (s = -y, r = -z, increasing s) and loaded by the normal path.
 fn en_wheel(name: &str) -> WheelProfile {
-    let mut rows = read_cols(&data(&format!("profiles/en15302/RUIC519{name}.dat")));
+    let mut rows = read_cols(&data(&format!("en15302/RUIC519{name}.dat")));
     rows.reverse();
     let mut csv = String::from("# EN 15302 reference wheel\ny_mm,r_mm\n");
     for r in rows {
@@ -66,7 +72,7 @@ fn en_wheel(name: &str) -> WheelProfile {
 
 /// EN 15302 rail file (-y the gauge side, 1:20 included) converted to y_r towards the gauge.
 fn en_rail() -> RailProfile {
-    let mut rows = read_cols(&data("profiles/en15302/SUIC519A.dat"));
+    let mut rows = read_cols(&data("en15302/SUIC519A.dat"));
     rows.reverse();
     let mut csv = String::from("# EN 15302 reference rail\ny_mm,z_mm\n");
     for r in rows {
@@ -121,12 +127,11 @@ fn en15302_benchmark() {
         let right = en_wheel(rn);
         let left = en_wheel(ln).with_radius_offset(*dl);
         let g = WheelRailGeometry::new(rail.clone(), &right, &contact, &track, 0.46).unwrap();
-        let refdr: Vec<f64> =
-            std::fs::read_to_string(data(&format!("profiles/en15302/dr_ce_E{e}.dat")))
-                .unwrap()
-                .split_whitespace()
-                .map(|v| v.parse::<f64>().unwrap() * 1e-3)
-                .collect();
+        let refdr: Vec<f64> = std::fs::read_to_string(data(&format!("en15302/dr_ce_E{e}.dat")))
+            .unwrap()
+            .split_whitespace()
+            .map(|v| v.parse::<f64>().unwrap() * 1e-3)
+            .collect();
         let n = refdr.len();
         let ys: Vec<f64> = (0..n).map(|i| grids[k] + i as f64 * 1e-4).collect();
         // EN frame: y positive towards the right rail, delta r = r_right - r_left
@@ -170,7 +175,7 @@ fn en15302_benchmark() {
             .iter()
             .map(|&y| -rolling_radius_difference(&g, &left, &right, -y))
             .collect();
-        let ben = read_cols(&data(&format!("profiles/en15302/ben_E{e}.dat")));
+        let ben = read_cols(&data(&format!("en15302/ben_E{e}.dat")));
         for row in &ben {
             let amp_mm = row[0];
             let tenths = (amp_mm * 10.0).round() as i64;
@@ -269,7 +274,7 @@ fn worn_profile_round_trip_and_shipped_tables() {
     }
     // smoothing stays close to the source points (tolerance 5 um in the working part, where
     // the profile is C1 and not near-vertical)
-    let text = std::fs::read_to_string(data("profiles/S1002_wheel.csv")).unwrap();
+    let text = std::fs::read_to_string(shipped_s1002_csv()).unwrap();
     for l in text.lines().skip(2) {
         let mut it = l.split(',').map(|v| v.parse::<f64>().unwrap() * 1e-3);
         let (x, y) = (it.next().unwrap(), it.next().unwrap());
@@ -464,7 +469,7 @@ fn default_pair_conicity() {
 #[test]
 fn flange_contact_at_flangeway_clearance() {
     let (g, w) = default_geometry();
-    let text = std::fs::read_to_string(data("profiles/S1002_wheel.csv")).unwrap();
+    let text = std::fs::read_to_string(shipped_s1002_csv()).unwrap();
     let pts: Vec<(f64, f64)> = text
         .lines()
         .skip(2)

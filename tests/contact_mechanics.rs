@@ -249,19 +249,14 @@ fn zhai_normal_force_and_approach_consistency() {
 // Kalker coefficients
 // ---------------------------------------------------------------------------------------------
 
-/// Reads the two tables of `shared/data/kalker-coefficients.md`: rows (g, [C11;3], [C22;3],
-/// [C23;3]) for a <= b and for a > b.
+/// Reads the two tables of `tests/data/kalker-coefficients.md` (source and licence:
+/// `tests/data/README.md`): rows (g, [C11;3], [C22;3], [C23;3]) for a <= b and for a > b.
 type KalkerRow = (f64, [[f64; 3]; 3]);
 fn read_kalker_tables() -> (Vec<KalkerRow>, Vec<KalkerRow>) {
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let candidates = [
-        root.join("../shared/data/kalker-coefficients.md"),
-        std::path::PathBuf::from("/work/shared/data/kalker-coefficients.md"),
-    ];
-    let text = candidates
-        .iter()
-        .find_map(|p| std::fs::read_to_string(p).ok())
-        .expect("shared/data/kalker-coefficients.md not found beside the crate (../shared)");
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/kalker-coefficients.md");
+    let text = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("reference data missing: {}: {e}", path.display()));
     let mut tables: Vec<Vec<KalkerRow>> = Vec::new();
     for line in text.lines() {
         if line.starts_with("## a") {
