@@ -1,5 +1,5 @@
 """fmpy-level tests of the packaged FMU: validation, default run, start values, tunable
-parameters (spec 06-fmi.md, issue 2 acceptance)."""
+parameters (`docs/fmi-interface.md`, issue 2 acceptance)."""
 
 import math
 
@@ -10,7 +10,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
-V_DEFAULT = 60.0 / 3.6  # default vehicle.speed (m/s), spec 06-fmi.md
+V_DEFAULT = 60.0 / 3.6  # default vehicle.speed (m/s), docs/fmi-interface.md
 
 
 def test_validate_fmu_reports_no_problems(fmu_path):

@@ -8,7 +8,7 @@ two sleepers, and writes the steady-state receptance amplitudes (m/N) to
 ``target/validation/track_receptance.png`` and checks, independently of the Rust code:
 
 - the track resonance (largest receptance below 400 Hz) lies between 20 and 150 Hz
-  (spec 07-validation.md: "tens of Hz to about 150 Hz");
+  (docs/validation.md: "tens of Hz to about 150 Hz");
 - the pinned-pinned resonance: the frequency (above 400 Hz) of the largest ratio of midspan to
   above-sleeper receptance lies within 15 % of the first natural frequency of a simply
   supported Timoshenko beam of span l_s (wavelength 2 l_s), computed here from the
@@ -28,7 +28,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 CSV = ROOT / "target" / "validation" / "track_receptance.csv"
 PNG = ROOT / "target" / "validation" / "track_receptance.png"
 
-# Spec 02-track.md, Table 2 (vertical bending).
+# docs/track.md, Table 2 (vertical bending).
 E = 2.059e11
 G = E / (2.0 * 1.3)
 RHO = 7860.0

@@ -1,7 +1,7 @@
 //! Generation of `modelDescription.xml` (FMI 2.0 Co-Simulation) from the variable table
 //! [`crate::variables::table`], written with quick-xml.
 //!
-//! Contents (spec 06-fmi.md): identity (`modelName`/`modelIdentifier` `LocoTrackWear`, GUID =
+//! Contents (`docs/fmi-interface.md`): identity (`modelName`/`modelIdentifier` `LocoTrackWear`, GUID =
 //! hash of the table, `variableNamingConvention="structured"`, `generationTool` = crate name and
 //! version), the `CoSimulation` capability flags, `UnitDefinitions` for every unit in
 //! [`crate::variables::UNITS`] with their display units, `LogCategories`, `DefaultExperiment`
@@ -237,7 +237,7 @@ mod tests {
 
     #[test]
     fn default_stop_time_is_layout_over_speed() {
-        // 1090 m at 60 km/h = 65.4 s (spec 06-fmi.md DefaultExperiment).
+        // 1090 m at 60 km/h = 65.4 s (`docs/fmi-interface.md`, DefaultExperiment).
         assert!((default_stop_time() - 65.4).abs() < 1e-9);
     }
 

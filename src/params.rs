@@ -1,13 +1,14 @@
-//! All model parameters, with the defaults of the specification (`shared/spec`).
+//! All model parameters, with the model's defaults (documented per subsystem in
+//! `docs/locomotive.md`, `docs/track.md`, `docs/contact.md`, `docs/wear.md`, `docs/solver.md`).
 //!
 //! Data flows one way: `Params` -> assembled model -> state -> integrator -> outputs.
 //! Every field is an FMI parameter (the FMI variable table in `crate::variables` maps the
-//! names); SI units throughout. Values marked *(assumed)* in the spec are defaults a user may
+//! names); SI units throughout. Values marked *(assumed)* in the docs are defaults a user may
 //! replace. Range validation lives in the variable table (it names the FMI variable).
 
 use serde::{Deserialize, Serialize};
 
-/// Locomotive parameters: Table 1 of the seed plus the assumed geometry of `01-locomotive.md`.
+/// Locomotive parameters: Table 1 of the seed plus the assumed geometry (`docs/locomotive.md`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct VehicleParams {
     /// Constant forward speed V (m/s).
@@ -179,7 +180,7 @@ impl Default for VehicleParams {
 }
 
 /// Rail, fastener, sleeper and ballast parameters: Table 2 plus the assumed values of
-/// `02-track.md` (per rail seat unless stated).
+/// `docs/track.md` (per rail seat unless stated).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TrackParams {
     /// `track.flexible`: flexible ballasted track (true) or rigid track (false).

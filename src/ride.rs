@@ -4,7 +4,7 @@
 //! recorded on the car-body floor and returns Sperling's ride index `W` for the vertical or
 //! lateral direction. It is not part of the FMI interface and has no state.
 //!
-//! # Definition (as given in the project spec)
+//! # Definition (the ride index of the study cases, `docs/solver.md`)
 //! For each frequency band `i` with acceleration amplitude `a_i` (cm/s^2) at frequency `f_i`
 //! (Hz):
 //!

@@ -1,7 +1,7 @@
 //! The coupled locomotive / track / contact / wear simulation: the plain Rust API that the FMI
 //! layer wraps and that tests use directly.
 //!
-//! # The coupled step (every internal step h, `05-solver.md`)
+//! # The coupled step (every internal step h, `docs/solver.md`)
 //! 1. Zhai prediction of every vehicle DOF and damper state to t(n+1) ([`crate::zhai`]); the
 //!    track predicts its own state ([`Track::predict`]; the flexible track integrates the linear
 //!    rail modes exactly per mode, see `track::flexible`).
@@ -37,7 +37,7 @@
 //! settling transient.
 //!
 //! # Rail velocity in the creepages (named simplification)
-//! On flexible track the creepages use the rail's velocity at the contact (`03-contact.md`).
+//! On flexible track the creepages use the rail's velocity at the contact (`docs/contact.md`).
 //! Coupled explicitly, the creep force acts as a very stiff damper on the rail: with the
 //! lateral creep coefficient `G a b C22 / V` ~ 5.5e5 N s/m and the rail's local modal mass at a
 //! point `m_r l_r / (2 N)` ~ 12 kg (N = 100 modes), the loop gain per step

@@ -25,9 +25,9 @@
 //!
 //! Value references are the 0-based position of the row in the table (unique over all types).
 //!
-//! Ranges are physical plausibility bounds chosen for this project (spec 06-fmi.md asks for
-//! "physical ranges": positive masses, stiffnesses, lengths; friction in [0, 1.5]; positive
-//! speed and step). They are deliberately wide: they reject nonsense, not unusual designs.
+//! Ranges are physical plausibility bounds chosen for this project (`docs/fmi-interface.md`;
+//! the interface asks for "physical ranges": positive masses, stiffnesses, lengths; friction in
+//! [0, 1.5]; positive speed and step). They are deliberately wide: they reject nonsense, not unusual designs.
 
 use crate::params::Params;
 use crate::simulation::{Outputs, Simulation};
@@ -559,7 +559,7 @@ pub fn build_table() -> Vec<VariableDef> {
     let mut t = Vec::with_capacity(256);
     let t = &mut t;
 
-    // ---- vehicle (01-locomotive.md: Table 1 and the assumed geometry) ----
+    // ---- vehicle (docs/locomotive.md: Table 1 and the assumed geometry) ----
     real(t, "vehicle.speed", "m/s", 0.1, 100.0, "Constant forward speed V", |p| p.vehicle.speed, |p, v| p.vehicle.speed = v);
     real(t, "vehicle.g", "m/s2", 0.1, 100.0, "Gravity", |p| p.vehicle.g, |p, v| p.vehicle.g = v);
     real(t, "vehicle.m_c", "kg", 1.0, 1e6, "Car body mass M_c", |p| p.vehicle.m_c, |p, v| p.vehicle.m_c = v);
@@ -622,7 +622,7 @@ pub fn build_table() -> Vec<VariableDef> {
     real(t, "vehicle.k_db", "N/m", 1.0, BIG, "Drawbar stiffness k_db (assumed)", |p| p.vehicle.k_db, |p, v| p.vehicle.k_db = v);
     real(t, "vehicle.c_db", "N.s/m", 0.0, 1e9, "Drawbar damping c_db (assumed)", |p| p.vehicle.c_db, |p, v| p.vehicle.c_db = v);
 
-    // ---- track (02-track.md: Table 2 and the assumed values) ----
+    // ---- track (docs/track.md: Table 2 and the assumed values) ----
     boolean(t, "track.flexible", "Flexible ballasted track (true) or rigid track (false)", |p| p.track.flexible, |p, v| p.track.flexible = v);
     real(t, "track.e_r", "Pa", 1e9, 1e12, "Rail elastic modulus E_r", |p| p.track.e_r, |p, v| p.track.e_r = v);
     real(t, "track.nu_r", "", 0.0, 0.499, "Rail Poisson ratio (G = E / (2 (1 + nu)))", |p| p.track.nu_r, |p, v| p.track.nu_r = v);

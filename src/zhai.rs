@@ -1,6 +1,6 @@
 //! Zhai's two-step explicit integration method (W. Zhai, "Two simple fast integration methods
 //! for large-scale dynamic problems in engineering", Int. J. Numer. Meth. Engng 39 (1996)
-//! 4199-4214), as specified in `shared/spec/05-solver.md`.
+//! 4199-4214), as documented in `docs/solver.md`.
 //!
 //! # Scheme
 //! For second-order DOFs with displacement `X`, velocity `V` and acceleration `A = M^-1 F`:

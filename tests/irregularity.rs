@@ -1,5 +1,5 @@
-//! Random track irregularity acceptance tests (`shared/spec/02-track.md`,
-//! `shared/data/irregularity-spectra.md`).
+//! Random track irregularity acceptance tests (`docs/track.md`,
+//! "Irregularities").
 //!
 //! - The sampled tracks' spectra match the target PSDs: the variance in octave bands, estimated
 //!   from a Hann-windowed periodogram (FFT written in this file) of 1638.4 m records averaged

@@ -1,4 +1,4 @@
-//! Acceptance tests of the flexible ballasted track (spec 02-track.md, 07-validation.md).
+//! Acceptance tests of the flexible ballasted track (`docs/track.md`, `docs/validation.md`).
 //! Run with `--release` (the receptance sweep and the Zhai reference are heavy).
 
 use locotrackwear::frame::Side;

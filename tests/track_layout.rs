@@ -1,4 +1,4 @@
-//! Track layout acceptance tests (`shared/spec/02-track.md`, "Track layout"): values on each
+//! Track layout acceptance tests (`docs/track.md`, "Track layout"): values on each
 //! segment against the closed forms, continuity at the joints, heading over the arc, table
 //! layout equal to the parametric one, malformed tables rejected.
 

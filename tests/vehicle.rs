@@ -1,7 +1,7 @@
 //! Acceptance tests of the 50-DOF locomotive model (`src/vehicle`).
 //!
 //! Every test compares with an independent reference: hand formulas from the stiffnesses and
-//! masses of `01-locomotive.md`, closed-form solutions or conservation/invariance properties.
+//! masses of `docs/locomotive.md`, closed-form solutions or conservation/invariance properties.
 //! Tolerances are stated at each assertion.
 
 // Dense matrix code (Jacobi, Gaussian elimination) reads best with explicit indices.

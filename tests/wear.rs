@@ -1,4 +1,4 @@
-//! Acceptance tests of the online wear model (`locotrackwear::wear`), spec `04-wear.md`.
+//! Acceptance tests of the online wear model (`locotrackwear::wear`), `docs/wear.md`.
 //!
 //! Every test builds its own synthetic FASTSIM cell field (`PatchSolution`) and compares with an
 //! independent reference computed in the test: hand calculation with the unit conversions

@@ -1,5 +1,5 @@
-//! Zhai's explicit method on a single-DOF oscillator (`shared/spec/05-solver.md`,
-//! `07-validation.md`): order of accuracy against the closed-form solution, and the stability
+//! Zhai's explicit method on a single-DOF oscillator (`docs/solver.md`,
+//! `docs/validation.md`): order of accuracy against the closed-form solution, and the stability
 //! limit from the spectral radius of the scheme's amplification matrix (derived here), compared
 //! with the published limit (Zhai 1996: `omega h <= 2` for `psi = phi = 1/2`) and confirmed by
 //! runs just below and just above it. The first-order rule is checked on `y' = -y`.

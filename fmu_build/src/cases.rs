@@ -1,4 +1,4 @@
-//! `fmu_build cases`: the study cases of the spec (05-solver.md, "Study cases") run through
+//! `fmu_build cases`: the study cases of the model (`docs/solver.md`, "Study cases") run through
 //! the plain Rust `Simulation` API, one summary row per case in `summary.csv`.
 //!
 //! Cases (ids as listed by `--list`):

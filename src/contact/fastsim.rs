@@ -1,7 +1,7 @@
 //! Kalker's FASTSIM: the simplified theory of rolling contact on an elliptic Hertz patch, with
 //! the local slip per cell that the wear model needs.
 //!
-//! # Model (spec `03-contact.md`; J.J. Kalker, "A fast algorithm for the simplified theory of
+//! # Model (`docs/contact.md`; J.J. Kalker, "A fast algorithm for the simplified theory of
 //! rolling contact", Vehicle System Dynamics 11 (1982) 1-13)
 //! The surface displacement is `u = L p` with the flexibilities (from Kalker's linear-theory
 //! coefficients of [`super::kalker::coefficients`] and the combined shear modulus `G`)

@@ -1,7 +1,7 @@
 //! Hertz normal contact: Zhai's normal-force law and the Hertz contact ellipse.
 //!
 //! # Normal force (Zhai)
-//! From the normal elastic compression `delta` at the contact (spec `03-contact.md`):
+//! From the normal elastic compression `delta` at the contact (`docs/contact.md`):
 //! `P = (delta / G)^(3/2)` for `delta > 0`, else 0, with the Hertz constant
 //! `G = 4.57 R^-0.149 * 1e-8 m/N^(2/3)` (conical tread) or `G = 3.86 R^-0.115 * 1e-8`
 //! (worn-shaped tread), `R` the wheel radius in m (W. Zhai, *Vehicle-Track Coupled Dynamics*).

@@ -5,7 +5,7 @@
 //! J.J. Kalker, *Three-dimensional elastic bodies in rolling contact*, Kluwer 1990, Table E.3,
 //! as tabulated and interpolated in the `linrol` routine of E. Vollebregt's CONTACT
 //! (`src/m_hertz.f90`, Apache-2.0); the table is reproduced in
-//! `shared/data/kalker-coefficients.md`.
+//! `tests/data/kalker-coefficients.md` (read by the tests) and discussed in `docs/contact.md`.
 //!
 //! Linear theory (forces on the wheel, creepages wheel minus rail):
 //! `F_x = -G a b C11 xi_x`, `F_y = -G a b (C22 xi_y + sqrt(a b) C23 phi)`.

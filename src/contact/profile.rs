@@ -1,6 +1,6 @@
 //! Wheel and rail profiles: loading the shipped point tables and the continuous representation.
 //!
-//! # Frames (see `shared/data/profiles/README.md` and [`crate::frame`])
+//! # Frames (see `docs/contact.md` and [`crate::frame`])
 //! - Wheel: `r(s_w)` = radius minus the nominal rolling radius (m, positive outward) as a function
 //!   of `s_w`, the lateral distance from the taping line, positive towards the flange.
 //! - Rail: `z(y_r)` = height (m, positive up, 0 at the crown) as a function of `y_r`, the lateral

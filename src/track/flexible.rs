@@ -1,5 +1,5 @@
 //! Flexible ballasted track in a tracking window: two modal Timoshenko rails, fasteners,
-//! sleepers, ballast blocks and subgrade (spec 02-track.md, Zhai's track model, Xiao et al.
+//! sleepers, ballast blocks and subgrade (`docs/track.md`, Zhai's track model, Xiao et al.
 //! 2011 for the window).
 //!
 //! # Model
@@ -35,7 +35,7 @@
 //! rotations); sleeper/ballast states shift by one; an undeformed sleeper/ballast pair enters.
 //! Loads outside the window (0, l_r) are ignored.
 //!
-//! # Integration (see 05-solver.md)
+//! # Integration (see `docs/solver.md`)
 //! Rails ([`RailIntegrator::Exact`], default): each mode's lower (bending) oscillator and every
 //! torsion oscillator is integrated exactly over h, with the fastener and wheel forces as a
 //! forcing extrapolated linearly from t_{n-1}, t_n (ramp weight `2 phi`; `phi = 0` on restart
@@ -1216,7 +1216,7 @@ mod tests {
 
     #[test]
     fn table2_derived_ballast_values() {
-        // Spec 02-track.md quotes 629.4 kg, 1.517e8 N/m, 1.284e8 N/m (4 significant digits).
+        // docs/track.md quotes 629.4 kg, 1.517e8 N/m, 1.284e8 N/m (4 significant digits).
         let p = TrackParams::default();
         assert!(
             (ballast_mass(&p) / 629.4 - 1.0).abs() < 5e-4,

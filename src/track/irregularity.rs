@@ -1,5 +1,5 @@
 //! Random track irregularities by the spectral representation method
-//! (`shared/spec/02-track.md`, `shared/data/irregularity-spectra.md`).
+//! (`docs/track.md`, "Irregularities").
 //!
 //! # Method
 //! Each source channel `c` is a sum of harmonics with independent uniform random phases

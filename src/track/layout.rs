@@ -1,5 +1,5 @@
 //! Track layout: signed curvature, cant and heading of the track centre line along the distance
-//! `s` (`shared/spec/02-track.md`, "Track layout").
+//! `s` (`docs/track.md`, "Track layout").
 //!
 //! # Parametric layout ([`Layout::new`])
 //! Five segments in order: entry tangent, entry transition, circular arc, exit transition,

@@ -3,7 +3,7 @@
 //! On rigid track the rails do not move: [`Track::rail_at`] returns zero elastic motion (the
 //! caller adds the design geometry and the irregularities), [`Track::predict`] and
 //! [`Track::set_loads`] do nothing, the static solve succeeds trivially. `track.flexible`
-//! chooses the model (spec 02-track.md).
+//! chooses the model (`docs/track.md`).
 
 use super::flexible::FlexibleTrack;
 use super::{RailKinematics, WheelRailLoad};

@@ -1,7 +1,7 @@
 //! Modal Timoshenko rail: mode frequencies, shape functions and the exact (first-order-hold)
 //! integration of the modal equations.
 //!
-//! # Equations (spec 02-track.md)
+//! # Equations (`docs/track.md`)
 //! A rail of calculation length `l_r`, simply supported at both ends, with the mass-normalised
 //! shape functions `sqrt(2/(m_r l_r)) sin(k pi x / l_r)` (deflection) and
 //! `sqrt(2/(rho I l_r)) cos(k pi x / l_r)` (section rotation). With `lambda = k pi / l_r` the

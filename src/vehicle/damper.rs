@@ -1,5 +1,5 @@
 //! Nonlinear force laws of the locomotive suspension: the serial spring-damper with bilinear
-//! damping and the bilinear lateral bump stop (`01-locomotive.md`, "Suspension elements").
+//! damping and the bilinear lateral bump stop (`docs/locomotive.md`, "Suspension elements").
 //!
 //! # Serial spring-damper
 //! A rubber joint of stiffness `k` in series with a damper of characteristic `c(v)`. With `l`

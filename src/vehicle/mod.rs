@@ -1,4 +1,4 @@
-//! The 50-DOF Bo-Bo locomotive multibody model (`01-locomotive.md`, `05-solver.md`).
+//! The 50-DOF Bo-Bo locomotive multibody model (`docs/locomotive.md`, `docs/solver.md`).
 //!
 //! # Bodies and DOFs
 //! Eleven rigid bodies: car body (0), bogie frames (1 front, 2 rear), wheelsets (3..=6, front

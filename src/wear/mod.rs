@@ -1,5 +1,5 @@
 //! Online wheel wear: USFD wear function, wear distribution across the wheel profile and the
-//! per-revolution profile update (spec `04-wear.md`).
+//! per-revolution profile update (`docs/wear.md`).
 //!
 //! # Per step (online, no allocation): [`WearModel::accumulate`]
 //! For every FASTSIM cell `(i, j)` of a contact patch (strip `j`, cell `i`):

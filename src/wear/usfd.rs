@@ -5,7 +5,7 @@
 //! (dimensionless, per unit rolling distance; zero in the stick zone).
 //!
 //! Wear rate `K_w` in ug/(m mm^2) (micrograms of material per metre rolled per mm^2 of contact
-//! area), exactly as published (Lewis & Olofsson, Braghin et al., spec `04-wear.md`):
+//! area), exactly as published (Lewis & Olofsson, Braghin et al., `docs/wear.md`):
 //!
 //! | regime | `I_w` (N/mm^2) | `K_w` |
 //! | --- | --- | --- |
