@@ -6,8 +6,9 @@
 //! - `fmu`: `cargo build --release --lib` of the root crate, regenerates the XML and zips
 //!   `target/fmu/LocoTrackWear.fmu` with `modelDescription.xml`,
 //!   `binaries/linux64/LocoTrackWear.so` (copied from `target/release/liblocotrackwear.so`)
-//!   and `resources/` (copied from `fmu_build/resources/`); the zip is deterministic (fixed
-//!   time stamps, sorted entries);
+//!   `resources/` (copied from `fmu_build/resources/`) and `documentation/index.html`
+//!   (generated from `docs/*.md` and the variable table, with the figures the pages show, see
+//!   [`documentation`]); the zip is deterministic (fixed time stamps, sorted entries);
 //! - `run [--fmu PATH] [--stop-time T] [--step H] [--every N] [--out CSV]`: unpacks the FMU to
 //!   `target/fmu/LocoTrackWear/`, loads the packaged `.so` with `dlopen`, runs the default case
 //!   through the FMI 2.0 C ABI (instantiate, setup, init, `fmi2DoStep` with step H until T) and
@@ -15,6 +16,7 @@
 //!   default stop time = layout length / speed, H = 0.001 s, N = 10).
 
 mod cases;
+mod documentation;
 mod study;
 
 use locotrackwear::fmi2::types::*;
@@ -110,10 +112,34 @@ fn build_fmu() -> Result<PathBuf, String> {
     let res_dir = root().join("fmu_build").join("resources");
     let mut resources = Vec::new();
     collect_files(&res_dir, "resources/", &mut resources)?;
+    let doc = documentation::build(&root().join("docs"))?;
 
     let out = fmu_path();
-    fs::create_dir_all(out.parent().unwrap()).map_err(|e| e.to_string())?;
-    let file = fs::File::create(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    write_archive(&out, &xml, &so_bytes, &resources, &doc)?;
+    eprintln!(
+        "fmu_build: wrote {} ({} resource files; documentation/index.html from {} docs pages, {} figures)",
+        out.display(),
+        resources.len(),
+        doc.pages.len(),
+        doc.files.len()
+    );
+    Ok(out)
+}
+
+/// Writes the .fmu zip: `modelDescription.xml`, the binary, `resources/` and
+/// `documentation/` (`index.html` and the figures it shows). Deterministic: fixed time stamps,
+/// entries in a fixed order.
+fn write_archive(
+    out: &Path,
+    xml: &str,
+    so_bytes: &[u8],
+    resources: &[(String, PathBuf)],
+    doc: &documentation::Documentation,
+) -> Result<(), String> {
+    if let Some(dir) = out.parent() {
+        fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    let file = fs::File::create(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
@@ -122,27 +148,57 @@ fn build_fmu() -> Result<PathBuf, String> {
     let zerr = |e: zip::result::ZipError| format!("zip: {e}");
     zip.start_file("modelDescription.xml", opts).map_err(zerr)?;
     zip.write_all(xml.as_bytes()).map_err(|e| e.to_string())?;
-    for d in ["binaries/", "binaries/linux64/", "resources/"] {
-        zip.add_directory(d, opts).map_err(zerr)?;
+    // directories: the fixed ones, then every folder that holds a documentation file
+    let mut dirs: Vec<String> = [
+        "binaries/",
+        "binaries/linux64/",
+        "resources/",
+        "documentation/",
+    ]
+    .map(String::from)
+    .to_vec();
+    for (name, _) in &doc.files {
+        let mut d = name.as_str();
+        let mut sub = Vec::new();
+        while let Some(i) = d.rfind('/') {
+            d = &d[..i];
+            if d == "documentation" {
+                break;
+            }
+            sub.push(format!("{d}/"));
+        }
+        for s in sub.into_iter().rev() {
+            if !dirs.contains(&s) {
+                dirs.push(s);
+            }
+        }
+    }
+    for d in &dirs {
+        zip.add_directory(d.as_str(), opts).map_err(zerr)?;
     }
     zip.start_file(
         "binaries/linux64/LocoTrackWear.so",
         opts.unix_permissions(0o755),
     )
     .map_err(zerr)?;
-    zip.write_all(&so_bytes).map_err(|e| e.to_string())?;
-    for (name, path) in &resources {
+    zip.write_all(so_bytes).map_err(|e| e.to_string())?;
+    let mut add_file = |name: &str, path: &Path| -> Result<(), String> {
         let bytes = fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        zip.start_file(name.as_str(), opts).map_err(zerr)?;
-        zip.write_all(&bytes).map_err(|e| e.to_string())?;
+        zip.start_file(name, opts).map_err(zerr)?;
+        zip.write_all(&bytes).map_err(|e| e.to_string())
+    };
+    for (name, path) in resources {
+        add_file(name, path)?;
     }
+    for (name, path) in &doc.files {
+        add_file(name, path)?;
+    }
+    zip.start_file("documentation/index.html", opts)
+        .map_err(zerr)?;
+    zip.write_all(doc.index_html.as_bytes())
+        .map_err(|e| e.to_string())?;
     zip.finish().map_err(zerr)?;
-    eprintln!(
-        "fmu_build: wrote {} ({} resource files)",
-        out.display(),
-        resources.len()
-    );
-    Ok(out)
+    Ok(())
 }
 
 /// Logger passed to the FMU. FMI declares the logger variadic; the FMU calls it with a
@@ -482,6 +538,48 @@ mod tests {
         assert_eq!(uri, "file:///tmp/a%20b/c%25d/r%C3%A9s");
         let back = locotrackwear::fmi2::parse_resource_uri(&uri).unwrap();
         assert_eq!(back, p);
+    }
+
+    /// The archive carries `documentation/index.html` (the generated page, with the variable
+    /// table) and every file the page links to, beside the model description and resources.
+    #[test]
+    fn archive_carries_the_documentation_and_its_figures() {
+        let dir = std::env::temp_dir().join(format!("fmu_build-archive-{}", std::process::id()));
+        let _ = fs::remove_dir_all(&dir);
+        let docs = dir.join("docs");
+        fs::create_dir_all(docs.join("figures")).unwrap();
+        fs::write(docs.join("figures/f.png"), b"\x89PNG figure").unwrap();
+        fs::write(docs.join("track.md"), "# Track\n\n![f](figures/f.png)\n").unwrap();
+        let doc = documentation::build(&docs).unwrap();
+        let mut resources = Vec::new();
+        collect_files(&resources_dir(), "resources/", &mut resources).unwrap();
+        let out = dir.join("t.fmu");
+        write_archive(&out, "<xml/>", b"ELF", &resources, &doc).unwrap();
+
+        let mut z = zip::ZipArchive::new(fs::File::open(&out).unwrap()).unwrap();
+        let mut read = |name: &str| {
+            let mut e = z
+                .by_name(name)
+                .unwrap_or_else(|_| panic!("{name} not in the FMU"));
+            let mut b = Vec::new();
+            e.read_to_end(&mut b).unwrap();
+            b
+        };
+        let index = String::from_utf8(read("documentation/index.html")).unwrap();
+        assert_eq!(index, doc.index_html);
+        assert!(index.contains("src=\"figures/f.png\""));
+        assert_eq!(read("documentation/figures/f.png"), b"\x89PNG figure");
+        assert_eq!(read("modelDescription.xml"), b"<xml/>");
+        assert_eq!(read("binaries/linux64/LocoTrackWear.so"), b"ELF");
+        for (name, path) in &resources {
+            assert_eq!(read(name), fs::read(path).unwrap(), "{name}");
+        }
+        let names: Vec<String> = z.file_names().map(String::from).collect();
+        assert!(
+            names.contains(&"documentation/figures/".to_string()),
+            "{names:?}"
+        );
+        fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]
