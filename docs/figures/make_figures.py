@@ -415,6 +415,15 @@ def plot_zhai(data):
 STEPS = [1e-4, 5e-5, 2.5e-5, 1.25e-5]
 
 
+def moving_mean(a, w):
+    """Centred moving mean over w samples, truncated at the ends (as tests/simulation.rs)."""
+    out = np.empty(len(a))
+    for i in range(len(a)):
+        lo, hi = max(0, i - w // 2), min(len(a), i + w // 2 + 1)
+        out[i] = a[lo:hi].mean()
+    return out
+
+
 def rust_exp(x):
     """Rust's `{:.3e}` of x (no zero padding of the exponent): 1.000e-4."""
     m, e = f"{x:.3e}".split("e")
@@ -428,18 +437,27 @@ def plot_coupled(data):
         if p.exists():
             runs[h] = read_csv(p)
     if runs:
-        fig, axs = plt.subplots(3, 1, figsize=(9, 9), sharex=True)
-        for i, (h, r) in enumerate(sorted(runs.items(), reverse=True)):
+        fig, axs = plt.subplots(3, 2, figsize=(11, 9), sharex="col",
+                                gridspec_kw={"width_ratios": [3, 1]})
+        colors = {1e-4: "0.75", 5e-5: "C0", 2.5e-5: "C1", 1.25e-5: "k"}
+        widths = {1e-4: 0.6, 5e-5: 0.9, 2.5e-5: 0.9, 1.25e-5: 0.7}
+        zoom = (100.0, 102.0)
+        for h, r in sorted(runs.items(), reverse=True):
             x = r["position_m"]
             lab = f"h = {h:.3g} s"
-            axs[0].plot(x, r["ws1_left_P_N"] / 1e3, f"C{i}-", lw=0.8, label=lab)
-            axs[1].plot(x, r["ws1_left_Q_N"] / 1e3, f"C{i}-", lw=0.8, label=lab)
-            axs[2].plot(x, r["ws1_y_m"] * 1e3, f"C{i}-", lw=0.8, label=lab)
-        axs[0].set_ylabel("P, leading outer wheel (kN)")
-        axs[1].set_ylabel("Q, leading outer wheel (kN)")
-        axs[2].set_ylabel("wheelset 1 lateral y (mm)")
-        axs[2].set_xlabel("position of the car body centre (m); arc from 40 m")
-        axs[0].legend(ncol=4)
+            z = (x >= zoom[0]) & (x <= zoom[1])
+            for col, sel in ((0, slice(None)), (1, z)):
+                kw = dict(color=colors.get(h, "C3"), lw=widths.get(h, 0.8), label=lab)
+                axs[0, col].plot(x[sel], r["ws1_left_P_N"][sel] / 1e3, **kw)
+                axs[1, col].plot(x[sel], r["ws1_left_Q_N"][sel] / 1e3, **kw)
+                axs[2, col].plot(x[sel], r["ws1_y_m"][sel] * 1e3, **kw)
+        axs[0, 0].set_ylabel("P, leading outer wheel (kN)")
+        axs[1, 0].set_ylabel("Q, leading outer wheel (kN)")
+        axs[2, 0].set_ylabel("wheelset 1 lateral y (mm)")
+        axs[2, 0].set_xlabel("position of the car body centre (m); the leading wheelset "
+                             "enters the arc at 34.1 m")
+        axs[2, 1].set_xlabel(f"zoom {zoom[0]:.0f} .. {zoom[1]:.0f} m")
+        axs[0, 0].legend(ncol=4, loc="upper left")
         fig.suptitle("Step convergence: R300, 142 mm, 60 km/h, flexible track, irregularities, "
                      "new S1002 profiles")
         fig.tight_layout()
@@ -476,8 +494,14 @@ def plot_coupled(data):
             a2.plot(w["s_w_mm"], w[key] * 1e3, st, label=lab)
         a2.set_xlabel("wheel profile coordinate s_w (mm, + towards the flange)")
         a2.set_ylabel("accumulated wear depth (nm)")
-        a2.set_title(f"after {7.99:.0f} s (133 m, about 95 m of it on the R300 arc), mileage factor 1")
+        a2.set_title("after 8 s (133 m of travel, the leading wheelset's last 99 m on the R300 arc), "
+                     "mileage factor 1", fontsize=9)
         a2.legend()
+        for key in ("ws1_left_depth_um", "ws1_right_depth_um"):
+            d = w[key]
+            k = int(np.argmax(d))
+            print(f"  wear {key}: peak {d[k] * 1e3:.0f} nm at s_w = {w['s_w_mm'][k]:.0f} mm, "
+                  f"centroid {np.sum(w['s_w_mm'] * d) / np.sum(d):.1f} mm")
         fig.tight_layout()
         save(fig, "r300_wear_distribution.png")
 
@@ -494,7 +518,7 @@ def plot_coupled(data):
         for key in ("x1", "x10", "rigid"):
             r = st[key]
             a1.plot(r["time_s"], r["ws1_y_m"] * 1e3, styles[key], lw=0.9, label=labels[key])
-            pl = np.convolve(r["ws1_left_P_N"], np.ones(25) / 25, mode="same")
+            pl = moving_mean(r["ws1_left_P_N"], 25)
             a2.plot(r["time_s"], pl / 1e3, styles[key], lw=0.9, label=labels[key])
         a1.set_ylabel("wheelset 1 lateral y (mm)")
         a2.set_ylabel("P leading left wheel,\n25 ms moving mean (kN)")
@@ -506,8 +530,8 @@ def plot_coupled(data):
             return float(np.sqrt(np.mean((a[skip:] - b[skip:]) ** 2)))
 
         for key in ("x1", "x10"):
-            lp = np.convolve(st[key]["ws1_left_P_N"], np.ones(25) / 25, mode="same")
-            lr = np.convolve(st["rigid"]["ws1_left_P_N"], np.ones(25) / 25, mode="same")
+            lp = moving_mean(st[key]["ws1_left_P_N"], 25)
+            lr = moving_mean(st["rigid"]["ws1_left_P_N"], 25)
             print(f"  stiff track {key}: rms difference to rigid, y "
                   f"{rms(st[key]['ws1_y_m'], st['rigid']['ws1_y_m']) * 1e3:.4f} mm, "
                   f"P (25 ms mean) {rms(lp, lr):.0f} N")
