@@ -437,7 +437,7 @@ def plot_coupled(data):
         if p.exists():
             runs[h] = read_csv(p)
     if runs:
-        fig, axs = plt.subplots(3, 2, figsize=(11, 9), sharex="col",
+        fig, axs = plt.subplots(4, 2, figsize=(11, 11.5), sharex="col",
                                 gridspec_kw={"width_ratios": [3, 1]})
         colors = {1e-4: "0.75", 5e-5: "C0", 2.5e-5: "C1", 1.25e-5: "k"}
         widths = {1e-4: 0.6, 5e-5: 0.9, 2.5e-5: 0.9, 1.25e-5: 0.7}
@@ -451,12 +451,26 @@ def plot_coupled(data):
                 axs[0, col].plot(x[sel], r["ws1_left_P_N"][sel] / 1e3, **kw)
                 axs[1, col].plot(x[sel], r["ws1_left_Q_N"][sel] / 1e3, **kw)
                 axs[2, col].plot(x[sel], r["ws1_y_m"][sel] * 1e3, **kw)
+        if 1.25e-5 in runs:
+            ref = runs[1.25e-5]
+            for h in (5e-5, 2.5e-5):
+                if h not in runs:
+                    continue
+                r = runs[h]
+                x = ref["position_m"]
+                z = (x >= zoom[0]) & (x <= zoom[1])
+                d = (r["ws1_left_P_N"] - ref["ws1_left_P_N"]) / 1e3
+                for col, sel in ((0, slice(None)), (1, z)):
+                    axs[3, col].plot(x[sel], d[sel], color=colors[h], lw=0.8,
+                                     label=f"h = {h:.3g} s")
+            axs[3, 0].legend(loc="upper left")
         axs[0, 0].set_ylabel("P, leading outer wheel (kN)")
         axs[1, 0].set_ylabel("Q, leading outer wheel (kN)")
         axs[2, 0].set_ylabel("wheelset 1 lateral y (mm)")
-        axs[2, 0].set_xlabel("position of the car body centre (m); the leading wheelset "
+        axs[3, 0].set_ylabel("P - P(h = 1.25e-5 s) (kN)")
+        axs[3, 0].set_xlabel("position of the car body centre (m); the leading wheelset "
                              "enters the arc at 34.1 m")
-        axs[2, 1].set_xlabel(f"zoom {zoom[0]:.0f} .. {zoom[1]:.0f} m")
+        axs[3, 1].set_xlabel(f"zoom {zoom[0]:.0f} .. {zoom[1]:.0f} m")
         axs[0, 0].legend(ncol=4, loc="upper left")
         fig.suptitle("Step convergence: R300, 142 mm, 60 km/h, flexible track, irregularities, "
                      "new S1002 profiles")
@@ -474,6 +488,17 @@ def plot_coupled(data):
         for h, pmin, pmax, qmax, qmean, ym in rows:
             print(f"    {h:.3g}: {pmin / 1e3:.2f} {pmax / 1e3:.2f} {qmax / 1e3:.2f} "
                   f"{qmean / 1e3:.3f} {ym * 1e3:.3f}")
+        if 1.25e-5 in runs:
+            ref = runs[1.25e-5]
+            on = ref["position_m"] > 60.0
+            for h, r in sorted(runs.items(), reverse=True):
+                if h == 1.25e-5:
+                    continue
+                dp = np.abs(r["ws1_left_P_N"][on] - ref["ws1_left_P_N"][on])
+                dq = np.abs(r["ws1_left_Q_N"][on] - ref["ws1_left_Q_N"][on])
+                dy = np.abs(r["ws1_y_m"][on] - ref["ws1_y_m"][on])
+                print(f"    {h:.3g} against 1.25e-5: max |dP| {dp.max() / 1e3:.3f} kN, "
+                      f"max |dQ| {dq.max() / 1e3:.3f} kN, max |dy| {dy.max() * 1e3:.4f} mm")
         with open(data / "r300_step_summary.csv", "w") as fh:
             fh.write("h_s,P_min_N,P_max_N,Q_max_N,Q_mean_N,y_mean_m\n")
             for row in rows:
