@@ -9,6 +9,9 @@
 //!   `resources/` (copied from `fmu_build/resources/`) and `documentation/index.html`
 //!   (generated from `docs/*.md` and the variable table, with the figures the pages show, see
 //!   [`documentation`]); the zip is deterministic (fixed time stamps, sorted entries);
+//! - `doc [--docs DIR] [--out DIR]`: writes the FMU's `documentation/` (index.html and the
+//!   figures it shows) to DIR (default `target/fmu/documentation/`) from the pages in `--docs`
+//!   (default `docs/`), to preview it without packaging (other files in DIR are left alone);
 //! - `run [--fmu PATH] [--stop-time T] [--step H] [--every N] [--out CSV]`: unpacks the FMU to
 //!   `target/fmu/LocoTrackWear/`, loads the packaged `.so` with `dlopen`, runs the default case
 //!   through the FMI 2.0 C ABI (instantiate, setup, init, `fmi2DoStep` with step H until T) and
@@ -28,7 +31,7 @@ use std::io::{BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-const USAGE: &str = "usage: fmu_build <xml | fmu | run [--fmu PATH] [--stop-time T] [--step H] [--every N] [--out CSV] | study [--stop-time T] [--rigid] [--fixed] [--mileage-factor F] [--out DIR] | cases [--list] [--only ID,...] [--length-scale F] [--out DIR]>";
+const USAGE: &str = "usage: fmu_build <xml | fmu | doc [--docs DIR] [--out DIR] | run [--fmu PATH] [--stop-time T] [--step H] [--every N] [--out CSV] | study [--stop-time T] [--rigid] [--fixed] [--mileage-factor F] [--out DIR] | cases [--list] [--only ID,...] [--length-scale F] [--out DIR]>";
 
 /// The profile directory shipped in the FMU's resources.
 fn resources_dir() -> PathBuf {
@@ -198,6 +201,40 @@ fn write_archive(
     zip.write_all(doc.index_html.as_bytes())
         .map_err(|e| e.to_string())?;
     zip.finish().map_err(zerr)?;
+    Ok(())
+}
+
+/// `fmu_build doc`: the FMU's `documentation/` folder written to disk.
+fn write_documentation(args: &[String]) -> Result<(), String> {
+    let mut docs = root().join("docs");
+    let mut out = target_dir().join("fmu").join("documentation");
+    let mut i = 0;
+    while i < args.len() {
+        match args[i].as_str() {
+            "--docs" => docs = PathBuf::from(option_value(args, i)?),
+            "--out" => out = PathBuf::from(option_value(args, i)?),
+            a => return Err(format!("unknown option {a}\n{USAGE}")),
+        }
+        i += 2;
+    }
+    let doc = documentation::build(&docs)?;
+    // writes (over) index.html and the figures; nothing else in DIR is touched
+    let index = out.join("index.html");
+    fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+    fs::write(&index, &doc.index_html).map_err(|e| format!("{}: {e}", index.display()))?;
+    for (name, path) in &doc.files {
+        let rel = name.strip_prefix("documentation/").unwrap_or(name);
+        let dest = out.join(rel);
+        fs::create_dir_all(dest.parent().unwrap()).map_err(|e| e.to_string())?;
+        fs::copy(path, &dest)
+            .map_err(|e| format!("{} -> {}: {e}", path.display(), dest.display()))?;
+    }
+    eprintln!(
+        "fmu_build: wrote {} ({} pages, {} figures)",
+        index.display(),
+        doc.pages.len(),
+        doc.files.len()
+    );
     Ok(())
 }
 
@@ -513,6 +550,7 @@ fn main() -> ExitCode {
     let r = match args.first().map(String::as_str) {
         Some("xml") => write_xml().map(|_| ()),
         Some("fmu") => build_fmu().map(|_| ()),
+        Some("doc") => write_documentation(&args[1..]),
         Some("run") => run(&args[1..]),
         Some("study") => study::study(&args[1..], &resources_dir()),
         Some("cases") => cases::cases(&args[1..], &resources_dir()),
@@ -579,6 +617,35 @@ mod tests {
             names.contains(&"documentation/figures/".to_string()),
             "{names:?}"
         );
+        fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn doc_subcommand_writes_the_documentation_folder() {
+        let dir = std::env::temp_dir().join(format!("fmu_build-docsub-{}", std::process::id()));
+        let _ = fs::remove_dir_all(&dir);
+        let docs = dir.join("docs");
+        fs::create_dir_all(docs.join("figures")).unwrap();
+        fs::write(docs.join("figures/g.png"), b"png").unwrap();
+        fs::write(docs.join("wear.md"), "# Wear\n\n![g](figures/g.png)\n").unwrap();
+        let out = dir.join("out");
+        fs::create_dir_all(&out).unwrap();
+        fs::write(out.join("stale.html"), "old").unwrap();
+        let args: Vec<String> = [
+            "--docs",
+            docs.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]
+        .map(String::from)
+        .to_vec();
+        write_documentation(&args).unwrap();
+        let index = fs::read_to_string(out.join("index.html")).unwrap();
+        assert!(index.contains("id=\"page-wear\"") && index.contains("src=\"figures/g.png\""));
+        assert_eq!(fs::read(out.join("figures/g.png")).unwrap(), b"png");
+        assert_eq!(fs::read_to_string(out.join("stale.html")).unwrap(), "old");
+        assert!(write_documentation(&["--bogus".to_string()]).is_err());
+        assert!(write_documentation(&["--out".to_string()]).is_err());
         fs::remove_dir_all(&dir).unwrap();
     }
 
