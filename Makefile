@@ -8,6 +8,8 @@
 #   make bench -> cargo bench --bench simulation
 #   make study -> runs the default case through the Rust API and writes results/study/
 #                 (outputs.csv and the final worn profile of every wheel)
+#   make accuracy -> the wheel/rail coupling's accuracy table (schemes and steps against the
+#                 explicit coupling at 1.25e-5 s; results/accuracy/table.md)
 #   make cases -> runs the spec's study cases (Tables 3/4, R300 with a 200 m arc, tangent
 #                 sweep) and writes results/cases/summary.csv (hours: 48 runs)
 #
@@ -21,7 +23,7 @@ VPY     := $(VENV)/bin/python
 FMU     := target/fmu/LocoTrackWear.fmu
 RUN_ARGS ?=
 
-.PHONY: all fmu xml run study cases test test-rust test-python venv bench clean
+.PHONY: all fmu xml run study cases accuracy test test-rust test-python venv bench clean
 
 all: fmu
 
@@ -40,6 +42,24 @@ study:
 
 cases:
 	$(CARGO) run --release -p fmu_build -- cases --out results/cases $(CASES_ARGS)
+
+# Accuracy table of the wheel/rail coupling (issue 10): every scheme/step against the explicit
+# coupling at 1.25e-5 s. ACCURACY_CASE="--guard" (default: the shortened R300 case with a worn
+# flange root, about 5 s simulated each) or ACCURACY_CASE="" (the full default case, hours);
+# add "--rigid" or "--fixed" for the other variants.
+ACCURACY_CASE ?= --guard
+ACCURACY_DIR  ?= results/accuracy
+accuracy:
+	$(CARGO) build --release -p fmu_build
+	for run in "explicit 1.25e-5" "explicit 2.5e-5" "explicit 5e-5" "implicit 2.5e-5" "implicit 5e-5" "implicit 1e-4"; do \
+	  set -- $$run; \
+	  target/release/fmu_build accuracy run --coupling $$1 --step $$2 $(ACCURACY_CASE) \
+	    --out $(ACCURACY_DIR)/$$1-$$2.json || exit 1; \
+	done
+	target/release/fmu_build accuracy compare $(ACCURACY_DIR)/explicit-1.25e-5.json \
+	  $(ACCURACY_DIR)/explicit-2.5e-5.json $(ACCURACY_DIR)/explicit-5e-5.json \
+	  $(ACCURACY_DIR)/implicit-2.5e-5.json $(ACCURACY_DIR)/implicit-5e-5.json \
+	  $(ACCURACY_DIR)/implicit-1e-4.json | tee $(ACCURACY_DIR)/table.md
 
 venv: $(VENV)/.installed
 

@@ -19,7 +19,8 @@ fn resources() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu_build/resources")
 }
 
-/// Step at which the explicit coupling is converged in flange contact on flexible track.
+/// The explicit coupling's default step before the implicit coupling (converged in flange contact
+/// on flexible track except for a 10 % wheel-load minimum on a worn flange root).
 const EXPLICIT_CONVERGED_STEP: f64 = 2.5e-5;
 
 struct Result {
@@ -80,11 +81,15 @@ fn main() {
     let mut p = base.clone();
     p.solver.coupling = COUPLING_EXPLICIT;
     p.solver.step = EXPLICIT_CONVERGED_STEP;
-    let def_ex = run("default case, explicit, h = 2.5e-5 s", p.clone(), seconds);
+    let def_ex = run(
+        "default case, explicit, h = 2.5e-5 s (old default)",
+        p.clone(),
+        seconds,
+    );
     p.track.flexible = false;
-    let rigid_ex = run("rigid track, explicit, h = 2.5e-5 s", p, seconds);
+    let rigid_ex = run("rigid track, explicit, h = 2.5e-5 s (old)", p, seconds);
     println!(
-        "speed-up of the default settings over the explicit coupling at its converged step: \
+        "speed-up of the default settings over the explicit coupling at 2.5e-5 s (the old default): \
          flexible {:.2}x, rigid {:.2}x",
         def.rtf / def_ex.rtf,
         rigid.rtf / rigid_ex.rtf

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{3ca3ca4d-2e0e-3f5c-c01c-79a5aa15363f}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{920634cf-69fc-33e9-e43a-cb32c1dc99c0}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LocoTrackWear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -631,7 +631,7 @@
     </ScalarVariable>
     <!-- index 137 -->
     <ScalarVariable name="solver.step" valueReference="136" description="Internal integration step h" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-7" max="0.01" start="2.5e-5"/>
+      <Real unit="s" min="1e-7" max="0.01" start="5e-5"/>
     </ScalarVariable>
     <!-- index 138 -->
     <ScalarVariable name="solver.psi" valueReference="137" description="Zhai&apos;s integration parameter psi" causality="parameter" variability="fixed" initial="exact">
@@ -5575,7 +5575,7 @@
     </ScalarVariable>
     <!-- index 1373 -->
     <ScalarVariable name="solver.coupling" valueReference="1372" description="Wheel/rail coupling: 0 explicit (reference), 1 implicit normal contact with the rail compliance of the step" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+      <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -26,16 +26,22 @@
 //! track, where both schemes are the same). Per rail, the normal forces of all its contacts
 //! (up to 4 wheels x [`MAX_CONTACTS`]) solve
 //! `delta_c = b_c - sum_d K_cd N_d(delta_d)`, `N_c = H(delta_c)`,
-//! with `K_cd = sum_f a_c,f C_f(w_c, w_d) a_d,f` and `a_c` the rail load per unit normal force
-//! (the same vector gives the penetration change per rail displacement, `d delta / du = -a`);
-//! `b_c` is the searched penetration corrected for the difference between the loads of the
-//! search pose and the solution. The unknowns are the penetrations; Newton's method on
-//! `delta - b + K H(delta) = 0` (convex, increasing) starts at `delta = b` and converges
-//! monotonically (tolerance 1e-12 m, at most [`MAX_NEWTON`] iterations). The search runs once
-//! per step at the pose `u* + C L_n` (last step's loads), so the linearisation point is
-//! within the load change of one step. The creep forces load the rail with their t_n value in
-//! the solve and with their t_{n+1} value in the track (a one-step lag in the tangential
-//! direction only).
+//! with `K_cd = sum_f a_c,f C_f(w_c, w_d) (a_d,f + kappa_d t_d,f)`: `a` is the rail load per
+//! unit normal force (the same vector gives the penetration change per rail displacement,
+//! `d delta / du = -a`), `t` the rail load per unit lateral creep force and `kappa_d` the
+//! lateral creep force per normal force of the last step's contact nearest on the wheel
+//! profile (within 2 mm; else 0); `b_c` is the searched penetration corrected for the loads
+//! assumed in the search pose. The unknowns are the penetrations; Newton's method on
+//! `delta - b + K H(delta) = 0` starts at `delta = b` (tolerance 1e-12 m, at most
+//! [`MAX_NEWTON`] iterations, nalgebra fixed-size LU on the stack). The search runs once per
+//! step at the pose `u* + C L_n` (last step's loads), so the linearisation point is within the
+//! load change of one step. The track then receives the loads of t_{n+1} with the creep
+//! forces that FASTSIM gives at the solved normal forces.
+//!
+//! Measured (shortened R300 case with a worn flange root, `fmu_build accuracy`, see
+//! `docs/solver.md`): the implicit coupling at 5e-5 s stays in two-point root/flank contact as
+//! the explicit one does at 2.5e-5 s, where the explicit coupling at 5e-5 s lets the contact
+//! alternate; at 1e-4 s the implicit coupling still alternates there.
 //!
 //! # Rail velocity in the creepages (named simplification)
 //! The rail velocities entering the creepages and the normal relative velocity are passed

@@ -470,14 +470,16 @@ impl Default for WearParams {
 /// Solver parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SolverParams {
-    /// Internal integration step h (s). Default 2.5e-5 s, set by flange contact with a worn
-    /// flange root on flexible track (the default R300 case, `per_revolution`, 53..58 s: end
-    /// of the arc and exit transition, leading outer wheel): at 5e-5 s the contact alternates
-    /// between root and flank (max Q 215 kN, Q/P 1.86, P 52..184 kN), at 2.5e-5 s max Q
-    /// 96.9 kN, Q/P 0.90, P 93.16..135.74 kN, at 1.25e-5 s 97.9 kN, 0.88, 93.21..135.75 kN
-    /// (converged). With the new profile 5e-5 s is converged on the arc (wheel-load range
-    /// within 0.01 % of 2.5e-5 s) and 1e-4 s is not. Rigid track (R300 with irregularities:
-    /// 1e-4 s within 1.4 % of 5e-5 s) and tangent track are accurate at 1e-4 s.
+    /// Internal integration step h (s). Default 5e-5 s with the implicit wheel/rail coupling
+    /// (the default `coupling`), set by flange contact with a worn flange root on flexible
+    /// track. Shortened R300 case with a worn root (`fmu_build accuracy run --guard`, against
+    /// the explicit coupling at 1.25e-5 s, all 67 metrics of the accuracy table): implicit
+    /// 5e-5 s and 2.5e-5 s within tolerance (leading outer wheel P min 110.88 kN against
+    /// 110.88 kN, max Q 61.8 / 63.0 kN against 62.5 kN); implicit 1e-4 s lets the contact
+    /// alternate between root and flank (max Q 196 kN, P min 59 kN); explicit 2.5e-5 s
+    /// P min 99.2 kN (10.5 % off), explicit 5e-5 s alternates (max Q 227 kN). See
+    /// `docs/solver.md`. Rigid track and tangent track are accurate at 1e-4 s (explicit
+    /// coupling, R300 rigid with irregularities: 1e-4 s within 1.4 % of 5e-5 s).
     pub step: f64,
     /// Zhai's parameters.
     pub psi: f64,
@@ -513,10 +515,10 @@ pub fn coupling_from_name(name: &str) -> Option<i32> {
 impl Default for SolverParams {
     fn default() -> Self {
         Self {
-            step: 2.5e-5,
+            step: 5e-5,
             psi: 0.5,
             phi: 0.5,
-            coupling: COUPLING_EXPLICIT,
+            coupling: COUPLING_IMPLICIT,
         }
     }
 }

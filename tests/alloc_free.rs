@@ -1,9 +1,10 @@
 //! The per-step loop allocates nothing: a counting global allocator around `do_step` on the
-//! default case (flexible track, contact, FASTSIM, online wear, window shifts), between two
+//! default case (flexible track, contact, FASTSIM, online wear, window shifts), with the
+//! explicit and with the implicit wheel/rail coupling, between two
 //! wheel revolutions (the per-revolution profile update may allocate; it runs ~4 times per
 //! second per wheel).
 
-use locotrackwear::params::Params;
+use locotrackwear::params::{Params, COUPLING_EXPLICIT, COUPLING_IMPLICIT};
 use locotrackwear::simulation::Simulation;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::path::PathBuf;
@@ -32,8 +33,16 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn step_loop_allocates_nothing_between_revolutions() {
+    for coupling in [COUPLING_EXPLICIT, COUPLING_IMPLICIT] {
+        let mut p = Params::default();
+        p.solver.coupling = coupling;
+        allocation_free(p);
+    }
+}
+
+fn allocation_free(p: Params) {
     let res = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu_build/resources");
-    let mut sim = Simulation::new(Params::default(), &res).unwrap();
+    let mut sim = Simulation::new(p, &res).unwrap();
     // run in past the first window shifts and the first revolution of every wheel (0.236 s)
     for _ in 0..260 {
         sim.do_step(1e-3).unwrap();

@@ -438,7 +438,9 @@ pub fn accuracy(args: &[String], resources: &Path) -> Result<(), String> {
             print!("{}", table(&r, &news));
             let n: usize = news.iter().map(|n| failures(&r, n).len()).sum();
             if n > 0 {
-                return Err(format!("accuracy compare: {n} comparisons outside tolerance"));
+                return Err(format!(
+                    "accuracy compare: {n} comparisons outside tolerance"
+                ));
             }
             Ok(())
         }
@@ -517,28 +519,29 @@ mod tests {
         assert_eq!(failures(&r, &n).len(), 2);
     }
 
-    /// Issue 10's guard: the implicit coupling at its default step gives the explicit
-    /// coupling's converged answer (h = 2.5e-5 s) on a short R300 case with a worn flange
-    /// root in flange contact on flexible track.
+    /// Issue 10's guard: the implicit coupling at its default step gives the converged answer
+    /// of the explicit coupling (h = 1.25e-5 s) on a short R300 case with a worn flange root
+    /// in flange contact on flexible track, within the tolerances of the accuracy table.
     #[test]
     fn implicit_default_matches_converged_explicit_on_worn_flange_root() {
         let p = guard_params();
         let stop = GUARD_STOP_TIME;
         let mut pe = p.clone();
         pe.solver.coupling = locotrackwear::params::COUPLING_EXPLICIT;
-        pe.solver.step = 2.5e-5;
+        pe.solver.step = 1.25e-5;
         let mut pi = p;
         pi.solver.coupling = locotrackwear::params::COUPLING_IMPLICIT;
         pi.solver.step = Params::default().solver.step;
+        assert_eq!(Params::default().solver.coupling, pi.solver.coupling);
         let (ie, ii) = std::thread::scope(|s| {
-            let e = s.spawn(|| run_metrics(pe, stop, &resources(), "explicit-2.5e-5", false));
+            let e = s.spawn(|| run_metrics(pe, stop, &resources(), "explicit-1.25e-5", false));
             let i = s.spawn(|| run_metrics(pi, stop, &resources(), "implicit-default", false));
             (e.join().unwrap(), i.join().unwrap())
         });
         let (e, i) = (ie.unwrap(), ii.unwrap());
         println!("{}", table(&e, std::slice::from_ref(&i)));
-        // the case does what it is for: flange contact (Q/P of the leading outer wheel) and a
-        // worn flange root (wear beyond the taping-line region)
+        // the case does what it is for: flange contact of the leading outer wheel and a worn
+        // flange root (deepest wear beyond s_w = 25 mm)
         let lead = &e.wheels[0];
         assert!(lead.qp_max > 0.4, "no flange contact: Q/P {}", lead.qp_max);
         assert!(
