@@ -18,7 +18,7 @@
 //! instantaneous Q/P 10 %, P min / P max 3 %, rail lateral / gauge widening / roll 5 %.
 
 use locotrackwear::frame::Side;
-use locotrackwear::params::Params;
+use locotrackwear::params::{LayoutParams, Params};
 use locotrackwear::simulation::{Simulation, WEAR_GRID_START};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -71,6 +71,19 @@ pub fn max_sliding_mean(x: &[f64], window: usize) -> f64 {
         best = best.max(sum);
     }
     best / w as f64
+}
+
+/// Scales every section of the layout by `f` (quick checks of the study cases).
+pub fn scale_layout(l: &mut LayoutParams, f: f64) {
+    for x in [
+        &mut l.tangent_in,
+        &mut l.transition_in,
+        &mut l.circular,
+        &mut l.transition_out,
+        &mut l.tangent_out,
+    ] {
+        *x *= f;
+    }
 }
 
 /// Runs `p` for `stop` seconds and collects the metrics.
@@ -384,18 +397,7 @@ pub fn accuracy(args: &[String], resources: &Path) -> Result<(), String> {
                 }
                 i += 1;
             }
-            {
-                let l = &mut p.layout;
-                for x in [
-                    &mut l.tangent_in,
-                    &mut l.transition_in,
-                    &mut l.circular,
-                    &mut l.transition_out,
-                    &mut l.tangent_out,
-                ] {
-                    *x *= scale;
-                }
-            }
+            scale_layout(&mut p.layout, scale);
             locotrackwear::variables::validate_params(&p)?;
             let stop = stop.unwrap_or(p.layout.total_length() / p.vehicle.speed);
             let label = label.unwrap_or_else(|| {

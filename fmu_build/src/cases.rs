@@ -22,6 +22,7 @@
 //! scaled by `F`, for quick checks; 1 for the study), `--out DIR` (default `results/cases`),
 //! `--list` (print the ids and exit).
 
+use crate::accuracy::{max_sliding_mean, scale_layout};
 use locotrackwear::params::Params;
 use locotrackwear::ride::{sperling_index, RideDirection};
 use locotrackwear::simulation::Simulation;
@@ -83,21 +84,6 @@ fn all_cases() -> Vec<Case> {
     v
 }
 
-/// Largest mean of `x` over `window` consecutive samples (the whole record if shorter).
-fn max_sliding_mean(x: &[f64], window: usize) -> f64 {
-    if x.is_empty() {
-        return f64::NAN;
-    }
-    let w = window.clamp(1, x.len());
-    let mut sum: f64 = x[..w].iter().sum();
-    let mut best = sum;
-    for i in w..x.len() {
-        sum += x[i] - x[i - w];
-        best = best.max(sum);
-    }
-    best / w as f64
-}
-
 const HEADER: &str = "case,radius_m,superelevation_m,speed_kmh,track,strategy,length_m,\
 max_qp,max_qp_2m,max_unloading,max_q_kN,max_floor_acc_z,max_floor_acc_y,sperling_z,\
 sperling_y,wear_area_total_m2,max_wear_depth_m,max_wear_wheel,wall_s,rtf";
@@ -105,18 +91,7 @@ sperling_y,wear_area_total_m2,max_wear_depth_m,max_wear_wheel,wall_s,rtf";
 /// Runs one case; returns its summary row.
 fn run_case(case: &Case, length_scale: f64, resources: &Path) -> Result<String, String> {
     let mut p = case.params.clone();
-    {
-        let l = &mut p.layout;
-        for x in [
-            &mut l.tangent_in,
-            &mut l.transition_in,
-            &mut l.circular,
-            &mut l.transition_out,
-            &mut l.tangent_out,
-        ] {
-            *x *= length_scale;
-        }
-    }
+    scale_layout(&mut p.layout, length_scale);
     locotrackwear::variables::validate_params(&p)?;
     let length = p.layout.total_length();
     let speed = p.vehicle.speed;
