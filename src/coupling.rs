@@ -194,6 +194,20 @@ pub struct WheelRail {
     guess: [[f64; 3]; NWHEEL],
 }
 
+/// Rail motion (per family) at wheel `wi` from the per-wheel rail `loads` through the
+/// point compliance `comp` of the step (the loads on the same rail only).
+#[inline]
+fn response(comp: &[[[f64; 4]; 4]; 3], loads: &[[f64; 3]; NWHEEL], wi: usize) -> [f64; 3] {
+    let (w, r) = (wi / 2, wi % 2);
+    let mut du = [0.0; 3];
+    for (f, d) in du.iter_mut().enumerate() {
+        for w2 in 0..4 {
+            *d += comp[f][w][w2] * loads[2 * w2 + r][f];
+        }
+    }
+    du
+}
+
 /// Zhai's G at the contact's rolling radius (`nominal` when it has none).
 fn zhai_g_at(cp: &ContactPoint, p: &Params, nominal: f64) -> f64 {
     if cp.rolling_radius > 0.0 {
@@ -306,13 +320,7 @@ impl WheelRail {
         if implicit {
             // pose correction of the search: last step's loads through this step's compliance
             for wi in 0..NWHEEL {
-                let (w, r) = (wi / 2, wi % 2);
-                let mut du = [0.0; 3];
-                for (f, d) in du.iter_mut().enumerate() {
-                    for w2 in 0..4 {
-                        *d += comp[f][w][w2] * self.load_prev[2 * w2 + r][f];
-                    }
-                }
+                let du = response(comp, &self.load_prev, wi);
                 self.guess[wi] = du;
             }
         }
@@ -361,13 +369,7 @@ impl WheelRail {
                     rk_raw.y += du[0];
                     rk_raw.z += du[1];
                     rk_raw.roll += du[2];
-                    let r = side.index();
-                    let mut dv = [0.0; 3];
-                    for (f, d) in dv.iter_mut().enumerate() {
-                        for w2 in 0..4 {
-                            *d += comp_v[f][w][w2] * self.load_prev[2 * w2 + r][f];
-                        }
-                    }
+                    let dv = response(comp_v, &self.load_prev, wi);
                     rk_raw.vy += dv[0];
                     rk_raw.vz += dv[1];
                     rk_raw.roll_rate += dv[2];
@@ -405,7 +407,12 @@ impl WheelRail {
                     &mut self.contact_set,
                 );
                 let wc = &mut self.wheels[wi];
-                let prev = *wc;
+                // the last step's contacts, for kappa (implicit only)
+                let prev = if implicit {
+                    *wc
+                } else {
+                    WheelContact::default()
+                };
                 wc.count = 0;
                 wc.force = [0.0; 3];
                 wc.rail = rail;
@@ -586,13 +593,9 @@ impl WheelRail {
             }
         }
         for wi in 0..NWHEEL {
-            let (w, r) = (wi / 2, wi % 2);
-            let mut du = [0.0; 3];
-            for (f, d) in du.iter_mut().enumerate() {
-                for w2 in 0..4 {
-                    *d += comp[f][w][w2] * load[2 * w2 + r][f];
-                }
-                *d -= self.guess[wi][f];
+            let mut du = response(comp, &load, wi);
+            for (d, g) in du.iter_mut().zip(self.guess[wi]) {
+                *d -= g;
             }
             let s = self.search_rail[wi];
             self.wheels[wi].rail = RailPose {
