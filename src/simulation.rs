@@ -620,6 +620,7 @@ impl Simulation {
                 .solve_static(&loads)
                 .map_err(|m| SimError::Unstable(format!("track static solution: {m}")))?;
         }
+        self.track.release_static_factor();
         let loads = self.contact_forces(s_centre, None);
         self.track.set_loads_static(self.wheel_rail.loads());
         self.vehicle_accelerations(&loads);

@@ -746,3 +746,56 @@ fn cost_of_parts() {
     let c = st.elapsed().as_secs_f64() / n as f64 * 1e6;
     println!("predict {a:.2} us, set_loads {b:.2} us, rail_at {c:.3} us ({acc:.1e})");
 }
+
+/// The static solve factors its (load-independent) system once and reuses the factor: a second
+/// solve on the same track gives bit for bit the state of a fresh track solved once with the
+/// second loads, also after the factor was released; and the solution satisfies the static
+/// equations (the dynamic step from it stays at rest).
+#[test]
+fn static_factor_reuse_is_exact() {
+    let p = TrackParams::default();
+    let bits = |t: &FlexibleTrack| bincode::serialize(t).expect("serialize");
+    let loads_a = [
+        WheelRailLoad {
+            side: Side::Left,
+            s: S0 + 0.3,
+            fy: 2e4,
+            fz: -1.2e5,
+            mx: 300.0,
+        },
+        WheelRailLoad {
+            side: Side::Right,
+            s: S0 - 0.2,
+            fy: -1e4,
+            fz: -8e4,
+            mx: -200.0,
+        },
+    ];
+    let loads_b = sym_loads(S0, -1e5);
+    let mut reused = FlexibleTrack::new(&p, S0).unwrap();
+    reused.solve_static(&loads_a).unwrap();
+    reused.solve_static(&loads_b).unwrap();
+    let mut fresh = FlexibleTrack::new(&p, S0).unwrap();
+    fresh.solve_static(&loads_b).unwrap();
+    assert_eq!(
+        bits(&reused),
+        bits(&fresh),
+        "reused factor differs from a fresh one"
+    );
+    reused.release_static_factor();
+    reused.solve_static(&loads_b).unwrap();
+    assert_eq!(bits(&reused), bits(&fresh), "refactored solve differs");
+    // at rest under the same loads: one dynamic step moves the rail by round-off only
+    let z0 = fresh.rail_at(Side::Left, S0).z;
+    assert!(
+        z0 < -1e-4,
+        "a 100 kN wheel load deflects the rail (z = {z0})"
+    );
+    fresh.predict(5e-5, 0.5, 0.5, false, S0);
+    fresh.set_loads(&loads_b);
+    let z1 = fresh.rail_at(Side::Left, S0).z;
+    assert!(
+        (z1 - z0).abs() < 1e-9 * z0.abs(),
+        "static state not at rest: {z0} -> {z1}"
+    );
+}

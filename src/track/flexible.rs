@@ -277,6 +277,19 @@ pub struct FlexibleTrack {
     cv: [Vec<f64>; 3],
     /// Sine series at four wheel positions (scratch of `point_compliance`).
     sin4: Vec<f64>,
+    /// LU factor of the static system, kept between the calls of `solve_static` during the
+    /// initialisation and released by `release_static_factor` (not part of the state).
+    #[serde(skip)]
+    static_factor: Option<Box<StaticFactor>>,
+}
+
+/// The load-independent part of the static solve: the seat flexibility per family and the LU
+/// factor (nalgebra, partial pivoting) of the linear static system (see `solve_static`).
+#[derive(Debug, Clone)]
+struct StaticFactor {
+    /// Seat flexibility `G[f][j][j']`, index `(f * N_S + j) * N_S + j'`.
+    gm: Vec<f64>,
+    lu: nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>,
 }
 
 impl FlexibleTrack {
@@ -413,6 +426,7 @@ impl FlexibleTrack {
             cw: [Vec::new(), Vec::new(), Vec::new()],
             cv: [Vec::new(), Vec::new(), Vec::new()],
             sin4: vec![0.0; 4 * n_max],
+            static_factor: None,
             fam,
         };
         t.i0 = ((s_centre - 0.5 * l_r + x_off) / l_s).round() as i64;
@@ -1027,28 +1041,15 @@ impl FlexibleTrack {
     }
 
     /// Static deflection under constant loads: solves the static equations of the (truncated
-    /// modal) track exactly with a dense LU, then sets the modal, sleeper and ballast states,
-    /// zero rates and the modal forces so that a following dynamic run starts in equilibrium.
+    /// modal) track exactly, then sets the modal, sleeper and ballast states, zero rates and the
+    /// modal forces so that a following dynamic run starts in equilibrium. The system does not
+    /// depend on the loads: its nalgebra LU factor (partial pivoting) is computed on the first
+    /// call and kept until [`FlexibleTrack::release_static_factor`].
     pub fn solve_static(&mut self, loads: &[WheelRailLoad]) -> Result<(), String> {
         let ns = self.n_s;
         let n = self.n_max;
         const NU: usize = 11;
         let nu = NU * ns;
-        // Seat flexibility per family: G[f][j][j'] = sum_k phi_jk phi_j'k norm^2 stat_q_k.
-        let mut gm = vec![0.0; 3 * ns * ns];
-        for f in 0..3 {
-            let fam = &self.fam[f];
-            let n2 = self.norm[f] * self.norm[f];
-            for j in 0..ns {
-                for jj in 0..ns {
-                    let mut s = 0.0;
-                    for k in 0..fam.n_modes {
-                        s += self.phi_s[j * n + k] * self.phi_s[jj * n + k] * fam.stat_q[k];
-                    }
-                    gm[(f * ns + j) * ns + jj] = n2 * s;
-                }
-            }
-        }
         // Wheel-load modal forces and the displacement they cause at the seats.
         self.set_wheel_modal_forces(loads);
         let wheel_f = self.f_now.clone();
@@ -1068,7 +1069,7 @@ impl FlexibleTrack {
         let el = self.el;
         // Homogeneous residual R(u) (linear): rail rows u_seat - G F_rail(u); sleeper rows
         // static generalised force * scale.
-        let residual = |u: &[f64], out: &mut [f64], frail: &mut [f64]| {
+        let residual = |gm: &[f64], u: &[f64], out: &mut [f64], frail: &mut [f64]| {
             let xs_of = |j: usize| -> [f64; 5] {
                 let b = j * NU + 6;
                 [u[b], u[b + 1], u[b + 2], u[b + 3], u[b + 4]]
@@ -1110,26 +1111,60 @@ impl FlexibleTrack {
                 }
             }
         };
-        let mut a = vec![0.0; nu * nu];
-        let mut e = vec![0.0; nu];
         let mut col = vec![0.0; nu];
         let mut frail = vec![0.0; 6 * ns];
-        for i in 0..nu {
-            e[i] = 1.0;
-            residual(&e, &mut col, &mut frail);
-            e[i] = 0.0;
-            for r in 0..nu {
-                a[r * nu + i] = col[r];
+        if self.static_factor.is_none() {
+            // Seat flexibility per family: G[f][j][j'] = sum_k phi_jk phi_j'k norm^2 stat_q_k.
+            let mut gm = vec![0.0; 3 * ns * ns];
+            for f in 0..3 {
+                let fam = &self.fam[f];
+                let n2 = self.norm[f] * self.norm[f];
+                for j in 0..ns {
+                    for jj in 0..ns {
+                        let mut s = 0.0;
+                        for k in 0..fam.n_modes {
+                            s += self.phi_s[j * n + k] * self.phi_s[jj * n + k] * fam.stat_q[k];
+                        }
+                        gm[(f * ns + j) * ns + jj] = n2 * s;
+                    }
+                }
             }
+            // The system matrix column by column (the residual of each unit vector), factored
+            // once: it does not depend on the loads.
+            let mut a = nalgebra::DMatrix::<f64>::zeros(nu, nu);
+            let mut e = vec![0.0; nu];
+            for i in 0..nu {
+                e[i] = 1.0;
+                residual(&gm, &e, &mut col, &mut frail);
+                e[i] = 0.0;
+                a.column_mut(i).copy_from_slice(&col);
+            }
+            let lu = a.lu();
+            let u = lu.u();
+            let (dmin, dmax) = u
+                .diagonal()
+                .iter()
+                .fold((f64::INFINITY, 0.0f64), |(lo, hi), d| {
+                    (lo.min(d.abs()), hi.max(d.abs()))
+                });
+            if !(dmin > 1e-14 * dmax) {
+                return Err(format!(
+                    "track static solve: singular matrix (pivots {dmin:e} .. {dmax:e})"
+                ));
+            }
+            self.static_factor = Some(Box::new(StaticFactor { gm, lu }));
         }
-        let mut rhs = vec![0.0; nu];
+        let factor = self.static_factor.take().expect("factor set above");
+        let mut rhs = nalgebra::DVector::<f64>::zeros(nu);
         for j in 0..ns {
             for c in 0..6 {
                 rhs[j * NU + c] = rw[j * 6 + c];
             }
         }
-        lu_solve(&mut a, &mut rhs, nu)?;
-        let u = rhs;
+        if !factor.lu.solve_mut(&mut rhs) {
+            return Err("track static solve: singular matrix".into());
+        }
+        let u = rhs.as_slice().to_vec();
         // Set the states.
         for j in 0..ns {
             let b = j * NU + 6;
@@ -1139,7 +1174,8 @@ impl FlexibleTrack {
             self.acc_prev[j] = [0.0; 5];
         }
         // Modal forces: wheel + fastener forces at the solution.
-        residual(&u, &mut col, &mut frail);
+        residual(&factor.gm, &u, &mut col, &mut frail);
+        self.static_factor = Some(factor);
         let mut f_tot = wheel_f;
         for j in 0..ns {
             for (k, f) in f_tot.iter_mut().enumerate() {
@@ -1170,6 +1206,12 @@ impl FlexibleTrack {
         // Consistent forcing at the new state (equals f_tot up to round-off).
         self.set_loads_static(loads);
         self.check_finite()
+    }
+
+    /// Releases the LU factor that [`FlexibleTrack::solve_static`] keeps between its calls
+    /// (about `8 (11 N_S)^2` bytes, 4.3 MB for the default window); the next call factors again.
+    pub fn release_static_factor(&mut self) {
+        self.static_factor = None;
     }
 
     /// Wheel-load modal forces only (into `f_now`).
@@ -1307,51 +1349,6 @@ fn projection(n: usize, l: f64, d: f64, cosine: bool) -> Vec<f64> {
         }
     }
     p
-}
-
-/// Dense LU solve with partial pivoting, in place (`a` row-major n x n, `b` -> solution).
-fn lu_solve(a: &mut [f64], b: &mut [f64], n: usize) -> Result<(), String> {
-    for c in 0..n {
-        let mut piv = c;
-        let mut best = a[c * n + c].abs();
-        for r in c + 1..n {
-            let v = a[r * n + c].abs();
-            if v > best {
-                best = v;
-                piv = r;
-            }
-        }
-        if best.is_nan() || best <= 1e-300 {
-            return Err(format!("track static solve: singular matrix at column {c}"));
-        }
-        if piv != c {
-            for k in 0..n {
-                a.swap(c * n + k, piv * n + k);
-            }
-            b.swap(c, piv);
-        }
-        let d = a[c * n + c];
-        for r in c + 1..n {
-            let m = a[r * n + c] / d;
-            if m != 0.0 {
-                a[r * n + c] = 0.0;
-                let (top, bot) = a.split_at_mut(r * n);
-                let prow = &top[c * n + c + 1..c * n + n];
-                for (x, y) in bot[c + 1..n].iter_mut().zip(prow) {
-                    *x -= m * y;
-                }
-                b[r] -= m * b[c];
-            }
-        }
-    }
-    for c in (0..n).rev() {
-        let mut s = b[c];
-        for k in c + 1..n {
-            s -= a[c * n + k] * b[k];
-        }
-        b[c] = s / a[c * n + c];
-    }
-    Ok(())
 }
 
 fn validate(p: &TrackParams) -> Result<(), String> {

@@ -85,6 +85,14 @@ impl Track {
         }
     }
 
+    /// Frees what [`Track::solve_static`] keeps between its calls (the flexible track's LU
+    /// factor); call when the initialisation is done.
+    pub fn release_static_factor(&mut self) {
+        if let Track::Flexible(t) = self {
+            t.release_static_factor();
+        }
+    }
+
     /// Finiteness / instability check; Err names the DOF.
     pub fn check_finite(&self) -> Result<(), String> {
         match self {
