@@ -1,7 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{920634cf-69fc-33e9-e43a-cb32c1dc99c0}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{b01af423-ae56-d7e8-20f4-1be532cfeb5a}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" author="LocoTrackWear developers" version="0.1.0" copyright="Copyright 2026 LocoTrackWear developers" license="Apache-2.0" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LocoTrackWear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
       <DisplayUnit name="mm" factor="1000.0"/>
@@ -339,7 +342,7 @@
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="track.nu_r" valueReference="63" description="Rail Poisson ratio (G = E / (2 (1 + nu)))" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" max="0.499" start="0.3"/>
+      <Real unit="1" min="0.0" max="0.499" start="0.3"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="track.rho_r" valueReference="64" description="Rail density rho_r" causality="parameter" variability="fixed" initial="exact">
@@ -367,11 +370,11 @@
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="track.kappa_ry" valueReference="70" description="Rail lateral bending shear coefficient kappa_ry" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" max="1.0" start="0.4057"/>
+      <Real unit="1" min="0.01" max="1.0" start="0.4057"/>
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable name="track.kappa_rz" valueReference="71" description="Rail vertical bending shear coefficient kappa_rz" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.01" max="1.0" start="0.5329"/>
+      <Real unit="1" min="0.01" max="1.0" start="0.5329"/>
     </ScalarVariable>
     <!-- index 73 -->
     <ScalarVariable name="track.h_torsion_centre" valueReference="72" description="Height of the rail torsion centre below the rail top (assumed)" causality="parameter" variability="fixed" initial="exact">
@@ -547,7 +550,7 @@
     </ScalarVariable>
     <!-- index 116 -->
     <ScalarVariable name="track.irregularity.scale" valueReference="115" description="Amplitude scale factor" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" max="100.0" start="1.0"/>
+      <Real unit="1" min="0.0" max="100.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 117 -->
     <ScalarVariable name="track.irregularity.wavelength_min" valueReference="116" description="Shortest irregularity wavelength" causality="parameter" variability="fixed" initial="exact">
@@ -559,7 +562,7 @@
     </ScalarVariable>
     <!-- index 119 -->
     <ScalarVariable name="contact.friction" valueReference="118" description="Wheel-rail friction coefficient (tunable)" causality="parameter" variability="tunable" initial="exact">
-      <Real min="0.0" max="1.5" start="0.3"/>
+      <Real unit="1" min="0.0" max="1.5" start="0.3"/>
     </ScalarVariable>
     <!-- index 120 -->
     <ScalarVariable name="contact.wheel_profile" valueReference="119" description="Wheel profile file name in resources/" causality="parameter" variability="fixed" initial="exact">
@@ -583,7 +586,7 @@
     </ScalarVariable>
     <!-- index 125 -->
     <ScalarVariable name="contact.nu" valueReference="124" description="Poisson ratio of wheel and rail steel" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" max="0.499" start="0.28"/>
+      <Real unit="1" min="0.0" max="0.499" start="0.28"/>
     </ScalarVariable>
     <!-- index 126 -->
     <ScalarVariable name="contact.g_shear" valueReference="125" description="Shear modulus of wheel and rail steel" causality="parameter" variability="fixed" initial="exact">
@@ -623,7 +626,7 @@
     </ScalarVariable>
     <!-- index 135 -->
     <ScalarVariable name="wear.mileage_factor" valueReference="134" description="Wear multiplication factor (tunable)" causality="parameter" variability="tunable" initial="exact">
-      <Real min="0.0" max="10000000.0" start="1.0"/>
+      <Real unit="1" min="0.0" max="10000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 136 -->
     <ScalarVariable name="wear.fine_grid" valueReference="135" description="Spacing of the fine wear accumulation grid" causality="parameter" variability="fixed" initial="exact">
@@ -635,11 +638,11 @@
     </ScalarVariable>
     <!-- index 138 -->
     <ScalarVariable name="solver.psi" valueReference="137" description="Zhai&apos;s integration parameter psi" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" max="1.0" start="0.5"/>
+      <Real unit="1" min="0.0" max="1.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 139 -->
     <ScalarVariable name="solver.phi" valueReference="138" description="Zhai&apos;s integration parameter phi" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" max="1.0" start="0.5"/>
+      <Real unit="1" min="0.0" max="1.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 140 -->
     <ScalarVariable name="traction.torque[1]" valueReference="139" description="Axle torque on wheelset 1 (positive = traction)" causality="input" variability="continuous">
@@ -691,7 +694,7 @@
     </ScalarVariable>
     <!-- index 152 -->
     <ScalarVariable name="wheelset[1].unloading_ratio" valueReference="151" description="Max over both wheels of (P_static - P)/P_static, 0 if none" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 153 -->
     <ScalarVariable name="wheelset[1].gauge_widening" valueReference="152" description="Dynamic gauge widening under the wheelset (0 on rigid track)" causality="output" variability="continuous" initial="calculated">
@@ -707,7 +710,7 @@
     </ScalarVariable>
     <!-- index 156 -->
     <ScalarVariable name="wheelset[1].left.derailment_coefficient" valueReference="155" description="Derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 157 -->
     <ScalarVariable name="wheelset[1].left.creep_force_long" valueReference="156" description="Total longitudinal creep force on the wheel (contact axes)" causality="output" variability="continuous" initial="calculated">
@@ -719,11 +722,11 @@
     </ScalarVariable>
     <!-- index 159 -->
     <ScalarVariable name="wheelset[1].left.creepage_long" valueReference="158" description="Longitudinal creepage of the main contact" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 160 -->
     <ScalarVariable name="wheelset[1].left.creepage_lat" valueReference="159" description="Lateral creepage of the main contact" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 161 -->
     <ScalarVariable name="wheelset[1].left.spin" valueReference="160" description="Spin creepage of the main contact" causality="output" variability="continuous" initial="calculated">
@@ -1251,7 +1254,7 @@
     </ScalarVariable>
     <!-- index 292 -->
     <ScalarVariable name="wheelset[1].right.derailment_coefficient" valueReference="291" description="Derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 293 -->
     <ScalarVariable name="wheelset[1].right.creep_force_long" valueReference="292" description="Total longitudinal creep force on the wheel (contact axes)" causality="output" variability="continuous" initial="calculated">
@@ -1263,11 +1266,11 @@
     </ScalarVariable>
     <!-- index 295 -->
     <ScalarVariable name="wheelset[1].right.creepage_long" valueReference="294" description="Longitudinal creepage of the main contact" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 296 -->
     <ScalarVariable name="wheelset[1].right.creepage_lat" valueReference="295" description="Lateral creepage of the main contact" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 297 -->
     <ScalarVariable name="wheelset[1].right.spin" valueReference="296" description="Spin creepage of the main contact" causality="output" variability="continuous" initial="calculated">
@@ -1799,7 +1802,7 @@
     </ScalarVariable>
     <!-- index 429 -->
     <ScalarVariable name="wheelset[2].unloading_ratio" valueReference="428" description="Max over both wheels of (P_static - P)/P_static, 0 if none" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 430 -->
     <ScalarVariable name="wheelset[2].gauge_widening" valueReference="429" description="Dynamic gauge widening under the wheelset (0 on rigid track)" causality="output" variability="continuous" initial="calculated">
@@ -1815,7 +1818,7 @@
     </ScalarVariable>
     <!-- index 433 -->
     <ScalarVariable name="wheelset[2].left.derailment_coefficient" valueReference="432" description="Derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 434 -->
     <ScalarVariable name="wheelset[2].left.creep_force_long" valueReference="433" description="Total longitudinal creep force on the wheel (contact axes)" causality="output" variability="continuous" initial="calculated">
@@ -1827,11 +1830,11 @@
     </ScalarVariable>
     <!-- index 436 -->
     <ScalarVariable name="wheelset[2].left.creepage_long" valueReference="435" description="Longitudinal creepage of the main contact" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 437 -->
     <ScalarVariable name="wheelset[2].left.creepage_lat" valueReference="436" description="Lateral creepage of the main contact" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 438 -->
     <ScalarVariable name="wheelset[2].left.spin" valueReference="437" description="Spin creepage of the main contact" causality="output" variability="continuous" initial="calculated">
@@ -2359,7 +2362,7 @@
     </ScalarVariable>
     <!-- index 569 -->
     <ScalarVariable name="wheelset[2].right.derailment_coefficient" valueReference="568" description="Derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 570 -->
     <ScalarVariable name="wheelset[2].right.creep_force_long" valueReference="569" description="Total longitudinal creep force on the wheel (contact axes)" causality="output" variability="continuous" initial="calculated">
@@ -2371,11 +2374,11 @@
     </ScalarVariable>
     <!-- index 572 -->
     <ScalarVariable name="wheelset[2].right.creepage_long" valueReference="571" description="Longitudinal creepage of the main contact" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 573 -->
     <ScalarVariable name="wheelset[2].right.creepage_lat" valueReference="572" description="Lateral creepage of the main contact" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 574 -->
     <ScalarVariable name="wheelset[2].right.spin" valueReference="573" description="Spin creepage of the main contact" causality="output" variability="continuous" initial="calculated">
@@ -2907,7 +2910,7 @@
     </ScalarVariable>
     <!-- index 706 -->
     <ScalarVariable name="wheelset[3].unloading_ratio" valueReference="705" description="Max over both wheels of (P_static - P)/P_static, 0 if none" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 707 -->
     <ScalarVariable name="wheelset[3].gauge_widening" valueReference="706" description="Dynamic gauge widening under the wheelset (0 on rigid track)" causality="output" variability="continuous" initial="calculated">
@@ -2923,7 +2926,7 @@
     </ScalarVariable>
     <!-- index 710 -->
     <ScalarVariable name="wheelset[3].left.derailment_coefficient" valueReference="709" description="Derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 711 -->
     <ScalarVariable name="wheelset[3].left.creep_force_long" valueReference="710" description="Total longitudinal creep force on the wheel (contact axes)" causality="output" variability="continuous" initial="calculated">
@@ -2935,11 +2938,11 @@
     </ScalarVariable>
     <!-- index 713 -->
     <ScalarVariable name="wheelset[3].left.creepage_long" valueReference="712" description="Longitudinal creepage of the main contact" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 714 -->
     <ScalarVariable name="wheelset[3].left.creepage_lat" valueReference="713" description="Lateral creepage of the main contact" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 715 -->
     <ScalarVariable name="wheelset[3].left.spin" valueReference="714" description="Spin creepage of the main contact" causality="output" variability="continuous" initial="calculated">
@@ -3467,7 +3470,7 @@
     </ScalarVariable>
     <!-- index 846 -->
     <ScalarVariable name="wheelset[3].right.derailment_coefficient" valueReference="845" description="Derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 847 -->
     <ScalarVariable name="wheelset[3].right.creep_force_long" valueReference="846" description="Total longitudinal creep force on the wheel (contact axes)" causality="output" variability="continuous" initial="calculated">
@@ -3479,11 +3482,11 @@
     </ScalarVariable>
     <!-- index 849 -->
     <ScalarVariable name="wheelset[3].right.creepage_long" valueReference="848" description="Longitudinal creepage of the main contact" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 850 -->
     <ScalarVariable name="wheelset[3].right.creepage_lat" valueReference="849" description="Lateral creepage of the main contact" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 851 -->
     <ScalarVariable name="wheelset[3].right.spin" valueReference="850" description="Spin creepage of the main contact" causality="output" variability="continuous" initial="calculated">
@@ -4015,7 +4018,7 @@
     </ScalarVariable>
     <!-- index 983 -->
     <ScalarVariable name="wheelset[4].unloading_ratio" valueReference="982" description="Max over both wheels of (P_static - P)/P_static, 0 if none" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 984 -->
     <ScalarVariable name="wheelset[4].gauge_widening" valueReference="983" description="Dynamic gauge widening under the wheelset (0 on rigid track)" causality="output" variability="continuous" initial="calculated">
@@ -4031,7 +4034,7 @@
     </ScalarVariable>
     <!-- index 987 -->
     <ScalarVariable name="wheelset[4].left.derailment_coefficient" valueReference="986" description="Derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 988 -->
     <ScalarVariable name="wheelset[4].left.creep_force_long" valueReference="987" description="Total longitudinal creep force on the wheel (contact axes)" causality="output" variability="continuous" initial="calculated">
@@ -4043,11 +4046,11 @@
     </ScalarVariable>
     <!-- index 990 -->
     <ScalarVariable name="wheelset[4].left.creepage_long" valueReference="989" description="Longitudinal creepage of the main contact" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 991 -->
     <ScalarVariable name="wheelset[4].left.creepage_lat" valueReference="990" description="Lateral creepage of the main contact" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 992 -->
     <ScalarVariable name="wheelset[4].left.spin" valueReference="991" description="Spin creepage of the main contact" causality="output" variability="continuous" initial="calculated">
@@ -4575,7 +4578,7 @@
     </ScalarVariable>
     <!-- index 1123 -->
     <ScalarVariable name="wheelset[4].right.derailment_coefficient" valueReference="1122" description="Derailment coefficient Q/P" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 1124 -->
     <ScalarVariable name="wheelset[4].right.creep_force_long" valueReference="1123" description="Total longitudinal creep force on the wheel (contact axes)" causality="output" variability="continuous" initial="calculated">
@@ -4587,11 +4590,11 @@
     </ScalarVariable>
     <!-- index 1126 -->
     <ScalarVariable name="wheelset[4].right.creepage_long" valueReference="1125" description="Longitudinal creepage of the main contact" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 1127 -->
     <ScalarVariable name="wheelset[4].right.creepage_lat" valueReference="1126" description="Lateral creepage of the main contact" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 1128 -->
     <ScalarVariable name="wheelset[4].right.spin" valueReference="1127" description="Spin creepage of the main contact" causality="output" variability="continuous" initial="calculated">
@@ -5580,1235 +5583,1235 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="144"/>
-      <Unknown index="145"/>
-      <Unknown index="146"/>
-      <Unknown index="147"/>
-      <Unknown index="148"/>
-      <Unknown index="149"/>
-      <Unknown index="150"/>
-      <Unknown index="151"/>
-      <Unknown index="152"/>
-      <Unknown index="153"/>
-      <Unknown index="154"/>
-      <Unknown index="155"/>
-      <Unknown index="156"/>
-      <Unknown index="157"/>
-      <Unknown index="158"/>
-      <Unknown index="159"/>
-      <Unknown index="160"/>
-      <Unknown index="161"/>
-      <Unknown index="162"/>
-      <Unknown index="163"/>
-      <Unknown index="164"/>
-      <Unknown index="165"/>
-      <Unknown index="166"/>
-      <Unknown index="167"/>
-      <Unknown index="168"/>
-      <Unknown index="169"/>
-      <Unknown index="170"/>
-      <Unknown index="171"/>
-      <Unknown index="172"/>
-      <Unknown index="173"/>
-      <Unknown index="174"/>
-      <Unknown index="175"/>
-      <Unknown index="176"/>
-      <Unknown index="177"/>
-      <Unknown index="178"/>
-      <Unknown index="179"/>
-      <Unknown index="180"/>
-      <Unknown index="181"/>
-      <Unknown index="182"/>
-      <Unknown index="183"/>
-      <Unknown index="184"/>
-      <Unknown index="185"/>
-      <Unknown index="186"/>
-      <Unknown index="187"/>
-      <Unknown index="188"/>
-      <Unknown index="189"/>
-      <Unknown index="190"/>
-      <Unknown index="191"/>
-      <Unknown index="192"/>
-      <Unknown index="193"/>
-      <Unknown index="194"/>
-      <Unknown index="195"/>
-      <Unknown index="196"/>
-      <Unknown index="197"/>
-      <Unknown index="198"/>
-      <Unknown index="199"/>
-      <Unknown index="200"/>
-      <Unknown index="201"/>
-      <Unknown index="202"/>
-      <Unknown index="203"/>
-      <Unknown index="204"/>
-      <Unknown index="205"/>
-      <Unknown index="206"/>
-      <Unknown index="207"/>
-      <Unknown index="208"/>
-      <Unknown index="209"/>
-      <Unknown index="210"/>
-      <Unknown index="211"/>
-      <Unknown index="212"/>
-      <Unknown index="213"/>
-      <Unknown index="214"/>
-      <Unknown index="215"/>
-      <Unknown index="216"/>
-      <Unknown index="217"/>
-      <Unknown index="218"/>
-      <Unknown index="219"/>
-      <Unknown index="220"/>
-      <Unknown index="221"/>
-      <Unknown index="222"/>
-      <Unknown index="223"/>
-      <Unknown index="224"/>
-      <Unknown index="225"/>
-      <Unknown index="226"/>
-      <Unknown index="227"/>
-      <Unknown index="228"/>
-      <Unknown index="229"/>
-      <Unknown index="230"/>
-      <Unknown index="231"/>
-      <Unknown index="232"/>
-      <Unknown index="233"/>
-      <Unknown index="234"/>
-      <Unknown index="235"/>
-      <Unknown index="236"/>
-      <Unknown index="237"/>
-      <Unknown index="238"/>
-      <Unknown index="239"/>
-      <Unknown index="240"/>
-      <Unknown index="241"/>
-      <Unknown index="242"/>
-      <Unknown index="243"/>
-      <Unknown index="244"/>
-      <Unknown index="245"/>
-      <Unknown index="246"/>
-      <Unknown index="247"/>
-      <Unknown index="248"/>
-      <Unknown index="249"/>
-      <Unknown index="250"/>
-      <Unknown index="251"/>
-      <Unknown index="252"/>
-      <Unknown index="253"/>
-      <Unknown index="254"/>
-      <Unknown index="255"/>
-      <Unknown index="256"/>
-      <Unknown index="257"/>
-      <Unknown index="258"/>
-      <Unknown index="259"/>
-      <Unknown index="260"/>
-      <Unknown index="261"/>
-      <Unknown index="262"/>
-      <Unknown index="263"/>
-      <Unknown index="264"/>
-      <Unknown index="265"/>
-      <Unknown index="266"/>
-      <Unknown index="267"/>
-      <Unknown index="268"/>
-      <Unknown index="269"/>
-      <Unknown index="270"/>
-      <Unknown index="271"/>
-      <Unknown index="272"/>
-      <Unknown index="273"/>
-      <Unknown index="274"/>
-      <Unknown index="275"/>
-      <Unknown index="276"/>
-      <Unknown index="277"/>
-      <Unknown index="278"/>
-      <Unknown index="279"/>
-      <Unknown index="280"/>
-      <Unknown index="281"/>
-      <Unknown index="282"/>
-      <Unknown index="283"/>
-      <Unknown index="284"/>
-      <Unknown index="285"/>
-      <Unknown index="286"/>
-      <Unknown index="287"/>
-      <Unknown index="288"/>
-      <Unknown index="289"/>
-      <Unknown index="290"/>
-      <Unknown index="291"/>
-      <Unknown index="292"/>
-      <Unknown index="293"/>
-      <Unknown index="294"/>
-      <Unknown index="295"/>
-      <Unknown index="296"/>
-      <Unknown index="297"/>
-      <Unknown index="298"/>
-      <Unknown index="299"/>
-      <Unknown index="300"/>
-      <Unknown index="301"/>
-      <Unknown index="302"/>
-      <Unknown index="303"/>
-      <Unknown index="304"/>
-      <Unknown index="305"/>
-      <Unknown index="306"/>
-      <Unknown index="307"/>
-      <Unknown index="308"/>
-      <Unknown index="309"/>
-      <Unknown index="310"/>
-      <Unknown index="311"/>
-      <Unknown index="312"/>
-      <Unknown index="313"/>
-      <Unknown index="314"/>
-      <Unknown index="315"/>
-      <Unknown index="316"/>
-      <Unknown index="317"/>
-      <Unknown index="318"/>
-      <Unknown index="319"/>
-      <Unknown index="320"/>
-      <Unknown index="321"/>
-      <Unknown index="322"/>
-      <Unknown index="323"/>
-      <Unknown index="324"/>
-      <Unknown index="325"/>
-      <Unknown index="326"/>
-      <Unknown index="327"/>
-      <Unknown index="328"/>
-      <Unknown index="329"/>
-      <Unknown index="330"/>
-      <Unknown index="331"/>
-      <Unknown index="332"/>
-      <Unknown index="333"/>
-      <Unknown index="334"/>
-      <Unknown index="335"/>
-      <Unknown index="336"/>
-      <Unknown index="337"/>
-      <Unknown index="338"/>
-      <Unknown index="339"/>
-      <Unknown index="340"/>
-      <Unknown index="341"/>
-      <Unknown index="342"/>
-      <Unknown index="343"/>
-      <Unknown index="344"/>
-      <Unknown index="345"/>
-      <Unknown index="346"/>
-      <Unknown index="347"/>
-      <Unknown index="348"/>
-      <Unknown index="349"/>
-      <Unknown index="350"/>
-      <Unknown index="351"/>
-      <Unknown index="352"/>
-      <Unknown index="353"/>
-      <Unknown index="354"/>
-      <Unknown index="355"/>
-      <Unknown index="356"/>
-      <Unknown index="357"/>
-      <Unknown index="358"/>
-      <Unknown index="359"/>
-      <Unknown index="360"/>
-      <Unknown index="361"/>
-      <Unknown index="362"/>
-      <Unknown index="363"/>
-      <Unknown index="364"/>
-      <Unknown index="365"/>
-      <Unknown index="366"/>
-      <Unknown index="367"/>
-      <Unknown index="368"/>
-      <Unknown index="369"/>
-      <Unknown index="370"/>
-      <Unknown index="371"/>
-      <Unknown index="372"/>
-      <Unknown index="373"/>
-      <Unknown index="374"/>
-      <Unknown index="375"/>
-      <Unknown index="376"/>
-      <Unknown index="377"/>
-      <Unknown index="378"/>
-      <Unknown index="379"/>
-      <Unknown index="380"/>
-      <Unknown index="381"/>
-      <Unknown index="382"/>
-      <Unknown index="383"/>
-      <Unknown index="384"/>
-      <Unknown index="385"/>
-      <Unknown index="386"/>
-      <Unknown index="387"/>
-      <Unknown index="388"/>
-      <Unknown index="389"/>
-      <Unknown index="390"/>
-      <Unknown index="391"/>
-      <Unknown index="392"/>
-      <Unknown index="393"/>
-      <Unknown index="394"/>
-      <Unknown index="395"/>
-      <Unknown index="396"/>
-      <Unknown index="397"/>
-      <Unknown index="398"/>
-      <Unknown index="399"/>
-      <Unknown index="400"/>
-      <Unknown index="401"/>
-      <Unknown index="402"/>
-      <Unknown index="403"/>
-      <Unknown index="404"/>
-      <Unknown index="405"/>
-      <Unknown index="406"/>
-      <Unknown index="407"/>
-      <Unknown index="408"/>
-      <Unknown index="409"/>
-      <Unknown index="410"/>
-      <Unknown index="411"/>
-      <Unknown index="412"/>
-      <Unknown index="413"/>
-      <Unknown index="414"/>
-      <Unknown index="415"/>
-      <Unknown index="416"/>
-      <Unknown index="417"/>
-      <Unknown index="418"/>
-      <Unknown index="419"/>
-      <Unknown index="420"/>
-      <Unknown index="421"/>
-      <Unknown index="422"/>
-      <Unknown index="423"/>
-      <Unknown index="424"/>
-      <Unknown index="425"/>
-      <Unknown index="426"/>
-      <Unknown index="427"/>
-      <Unknown index="428"/>
-      <Unknown index="429"/>
-      <Unknown index="430"/>
-      <Unknown index="431"/>
-      <Unknown index="432"/>
-      <Unknown index="433"/>
-      <Unknown index="434"/>
-      <Unknown index="435"/>
-      <Unknown index="436"/>
-      <Unknown index="437"/>
-      <Unknown index="438"/>
-      <Unknown index="439"/>
-      <Unknown index="440"/>
-      <Unknown index="441"/>
-      <Unknown index="442"/>
-      <Unknown index="443"/>
-      <Unknown index="444"/>
-      <Unknown index="445"/>
-      <Unknown index="446"/>
-      <Unknown index="447"/>
-      <Unknown index="448"/>
-      <Unknown index="449"/>
-      <Unknown index="450"/>
-      <Unknown index="451"/>
-      <Unknown index="452"/>
-      <Unknown index="453"/>
-      <Unknown index="454"/>
-      <Unknown index="455"/>
-      <Unknown index="456"/>
-      <Unknown index="457"/>
-      <Unknown index="458"/>
-      <Unknown index="459"/>
-      <Unknown index="460"/>
-      <Unknown index="461"/>
-      <Unknown index="462"/>
-      <Unknown index="463"/>
-      <Unknown index="464"/>
-      <Unknown index="465"/>
-      <Unknown index="466"/>
-      <Unknown index="467"/>
-      <Unknown index="468"/>
-      <Unknown index="469"/>
-      <Unknown index="470"/>
-      <Unknown index="471"/>
-      <Unknown index="472"/>
-      <Unknown index="473"/>
-      <Unknown index="474"/>
-      <Unknown index="475"/>
-      <Unknown index="476"/>
-      <Unknown index="477"/>
-      <Unknown index="478"/>
-      <Unknown index="479"/>
-      <Unknown index="480"/>
-      <Unknown index="481"/>
-      <Unknown index="482"/>
-      <Unknown index="483"/>
-      <Unknown index="484"/>
-      <Unknown index="485"/>
-      <Unknown index="486"/>
-      <Unknown index="487"/>
-      <Unknown index="488"/>
-      <Unknown index="489"/>
-      <Unknown index="490"/>
-      <Unknown index="491"/>
-      <Unknown index="492"/>
-      <Unknown index="493"/>
-      <Unknown index="494"/>
-      <Unknown index="495"/>
-      <Unknown index="496"/>
-      <Unknown index="497"/>
-      <Unknown index="498"/>
-      <Unknown index="499"/>
-      <Unknown index="500"/>
-      <Unknown index="501"/>
-      <Unknown index="502"/>
-      <Unknown index="503"/>
-      <Unknown index="504"/>
-      <Unknown index="505"/>
-      <Unknown index="506"/>
-      <Unknown index="507"/>
-      <Unknown index="508"/>
-      <Unknown index="509"/>
-      <Unknown index="510"/>
-      <Unknown index="511"/>
-      <Unknown index="512"/>
-      <Unknown index="513"/>
-      <Unknown index="514"/>
-      <Unknown index="515"/>
-      <Unknown index="516"/>
-      <Unknown index="517"/>
-      <Unknown index="518"/>
-      <Unknown index="519"/>
-      <Unknown index="520"/>
-      <Unknown index="521"/>
-      <Unknown index="522"/>
-      <Unknown index="523"/>
-      <Unknown index="524"/>
-      <Unknown index="525"/>
-      <Unknown index="526"/>
-      <Unknown index="527"/>
-      <Unknown index="528"/>
-      <Unknown index="529"/>
-      <Unknown index="530"/>
-      <Unknown index="531"/>
-      <Unknown index="532"/>
-      <Unknown index="533"/>
-      <Unknown index="534"/>
-      <Unknown index="535"/>
-      <Unknown index="536"/>
-      <Unknown index="537"/>
-      <Unknown index="538"/>
-      <Unknown index="539"/>
-      <Unknown index="540"/>
-      <Unknown index="541"/>
-      <Unknown index="542"/>
-      <Unknown index="543"/>
-      <Unknown index="544"/>
-      <Unknown index="545"/>
-      <Unknown index="546"/>
-      <Unknown index="547"/>
-      <Unknown index="548"/>
-      <Unknown index="549"/>
-      <Unknown index="550"/>
-      <Unknown index="551"/>
-      <Unknown index="552"/>
-      <Unknown index="553"/>
-      <Unknown index="554"/>
-      <Unknown index="555"/>
-      <Unknown index="556"/>
-      <Unknown index="557"/>
-      <Unknown index="558"/>
-      <Unknown index="559"/>
-      <Unknown index="560"/>
-      <Unknown index="561"/>
-      <Unknown index="562"/>
-      <Unknown index="563"/>
-      <Unknown index="564"/>
-      <Unknown index="565"/>
-      <Unknown index="566"/>
-      <Unknown index="567"/>
-      <Unknown index="568"/>
-      <Unknown index="569"/>
-      <Unknown index="570"/>
-      <Unknown index="571"/>
-      <Unknown index="572"/>
-      <Unknown index="573"/>
-      <Unknown index="574"/>
-      <Unknown index="575"/>
-      <Unknown index="576"/>
-      <Unknown index="577"/>
-      <Unknown index="578"/>
-      <Unknown index="579"/>
-      <Unknown index="580"/>
-      <Unknown index="581"/>
-      <Unknown index="582"/>
-      <Unknown index="583"/>
-      <Unknown index="584"/>
-      <Unknown index="585"/>
-      <Unknown index="586"/>
-      <Unknown index="587"/>
-      <Unknown index="588"/>
-      <Unknown index="589"/>
-      <Unknown index="590"/>
-      <Unknown index="591"/>
-      <Unknown index="592"/>
-      <Unknown index="593"/>
-      <Unknown index="594"/>
-      <Unknown index="595"/>
-      <Unknown index="596"/>
-      <Unknown index="597"/>
-      <Unknown index="598"/>
-      <Unknown index="599"/>
-      <Unknown index="600"/>
-      <Unknown index="601"/>
-      <Unknown index="602"/>
-      <Unknown index="603"/>
-      <Unknown index="604"/>
-      <Unknown index="605"/>
-      <Unknown index="606"/>
-      <Unknown index="607"/>
-      <Unknown index="608"/>
-      <Unknown index="609"/>
-      <Unknown index="610"/>
-      <Unknown index="611"/>
-      <Unknown index="612"/>
-      <Unknown index="613"/>
-      <Unknown index="614"/>
-      <Unknown index="615"/>
-      <Unknown index="616"/>
-      <Unknown index="617"/>
-      <Unknown index="618"/>
-      <Unknown index="619"/>
-      <Unknown index="620"/>
-      <Unknown index="621"/>
-      <Unknown index="622"/>
-      <Unknown index="623"/>
-      <Unknown index="624"/>
-      <Unknown index="625"/>
-      <Unknown index="626"/>
-      <Unknown index="627"/>
-      <Unknown index="628"/>
-      <Unknown index="629"/>
-      <Unknown index="630"/>
-      <Unknown index="631"/>
-      <Unknown index="632"/>
-      <Unknown index="633"/>
-      <Unknown index="634"/>
-      <Unknown index="635"/>
-      <Unknown index="636"/>
-      <Unknown index="637"/>
-      <Unknown index="638"/>
-      <Unknown index="639"/>
-      <Unknown index="640"/>
-      <Unknown index="641"/>
-      <Unknown index="642"/>
-      <Unknown index="643"/>
-      <Unknown index="644"/>
-      <Unknown index="645"/>
-      <Unknown index="646"/>
-      <Unknown index="647"/>
-      <Unknown index="648"/>
-      <Unknown index="649"/>
-      <Unknown index="650"/>
-      <Unknown index="651"/>
-      <Unknown index="652"/>
-      <Unknown index="653"/>
-      <Unknown index="654"/>
-      <Unknown index="655"/>
-      <Unknown index="656"/>
-      <Unknown index="657"/>
-      <Unknown index="658"/>
-      <Unknown index="659"/>
-      <Unknown index="660"/>
-      <Unknown index="661"/>
-      <Unknown index="662"/>
-      <Unknown index="663"/>
-      <Unknown index="664"/>
-      <Unknown index="665"/>
-      <Unknown index="666"/>
-      <Unknown index="667"/>
-      <Unknown index="668"/>
-      <Unknown index="669"/>
-      <Unknown index="670"/>
-      <Unknown index="671"/>
-      <Unknown index="672"/>
-      <Unknown index="673"/>
-      <Unknown index="674"/>
-      <Unknown index="675"/>
-      <Unknown index="676"/>
-      <Unknown index="677"/>
-      <Unknown index="678"/>
-      <Unknown index="679"/>
-      <Unknown index="680"/>
-      <Unknown index="681"/>
-      <Unknown index="682"/>
-      <Unknown index="683"/>
-      <Unknown index="684"/>
-      <Unknown index="685"/>
-      <Unknown index="686"/>
-      <Unknown index="687"/>
-      <Unknown index="688"/>
-      <Unknown index="689"/>
-      <Unknown index="690"/>
-      <Unknown index="691"/>
-      <Unknown index="692"/>
-      <Unknown index="693"/>
-      <Unknown index="694"/>
-      <Unknown index="695"/>
-      <Unknown index="696"/>
-      <Unknown index="697"/>
-      <Unknown index="698"/>
-      <Unknown index="699"/>
-      <Unknown index="700"/>
-      <Unknown index="701"/>
-      <Unknown index="702"/>
-      <Unknown index="703"/>
-      <Unknown index="704"/>
-      <Unknown index="705"/>
-      <Unknown index="706"/>
-      <Unknown index="707"/>
-      <Unknown index="708"/>
-      <Unknown index="709"/>
-      <Unknown index="710"/>
-      <Unknown index="711"/>
-      <Unknown index="712"/>
-      <Unknown index="713"/>
-      <Unknown index="714"/>
-      <Unknown index="715"/>
-      <Unknown index="716"/>
-      <Unknown index="717"/>
-      <Unknown index="718"/>
-      <Unknown index="719"/>
-      <Unknown index="720"/>
-      <Unknown index="721"/>
-      <Unknown index="722"/>
-      <Unknown index="723"/>
-      <Unknown index="724"/>
-      <Unknown index="725"/>
-      <Unknown index="726"/>
-      <Unknown index="727"/>
-      <Unknown index="728"/>
-      <Unknown index="729"/>
-      <Unknown index="730"/>
-      <Unknown index="731"/>
-      <Unknown index="732"/>
-      <Unknown index="733"/>
-      <Unknown index="734"/>
-      <Unknown index="735"/>
-      <Unknown index="736"/>
-      <Unknown index="737"/>
-      <Unknown index="738"/>
-      <Unknown index="739"/>
-      <Unknown index="740"/>
-      <Unknown index="741"/>
-      <Unknown index="742"/>
-      <Unknown index="743"/>
-      <Unknown index="744"/>
-      <Unknown index="745"/>
-      <Unknown index="746"/>
-      <Unknown index="747"/>
-      <Unknown index="748"/>
-      <Unknown index="749"/>
-      <Unknown index="750"/>
-      <Unknown index="751"/>
-      <Unknown index="752"/>
-      <Unknown index="753"/>
-      <Unknown index="754"/>
-      <Unknown index="755"/>
-      <Unknown index="756"/>
-      <Unknown index="757"/>
-      <Unknown index="758"/>
-      <Unknown index="759"/>
-      <Unknown index="760"/>
-      <Unknown index="761"/>
-      <Unknown index="762"/>
-      <Unknown index="763"/>
-      <Unknown index="764"/>
-      <Unknown index="765"/>
-      <Unknown index="766"/>
-      <Unknown index="767"/>
-      <Unknown index="768"/>
-      <Unknown index="769"/>
-      <Unknown index="770"/>
-      <Unknown index="771"/>
-      <Unknown index="772"/>
-      <Unknown index="773"/>
-      <Unknown index="774"/>
-      <Unknown index="775"/>
-      <Unknown index="776"/>
-      <Unknown index="777"/>
-      <Unknown index="778"/>
-      <Unknown index="779"/>
-      <Unknown index="780"/>
-      <Unknown index="781"/>
-      <Unknown index="782"/>
-      <Unknown index="783"/>
-      <Unknown index="784"/>
-      <Unknown index="785"/>
-      <Unknown index="786"/>
-      <Unknown index="787"/>
-      <Unknown index="788"/>
-      <Unknown index="789"/>
-      <Unknown index="790"/>
-      <Unknown index="791"/>
-      <Unknown index="792"/>
-      <Unknown index="793"/>
-      <Unknown index="794"/>
-      <Unknown index="795"/>
-      <Unknown index="796"/>
-      <Unknown index="797"/>
-      <Unknown index="798"/>
-      <Unknown index="799"/>
-      <Unknown index="800"/>
-      <Unknown index="801"/>
-      <Unknown index="802"/>
-      <Unknown index="803"/>
-      <Unknown index="804"/>
-      <Unknown index="805"/>
-      <Unknown index="806"/>
-      <Unknown index="807"/>
-      <Unknown index="808"/>
-      <Unknown index="809"/>
-      <Unknown index="810"/>
-      <Unknown index="811"/>
-      <Unknown index="812"/>
-      <Unknown index="813"/>
-      <Unknown index="814"/>
-      <Unknown index="815"/>
-      <Unknown index="816"/>
-      <Unknown index="817"/>
-      <Unknown index="818"/>
-      <Unknown index="819"/>
-      <Unknown index="820"/>
-      <Unknown index="821"/>
-      <Unknown index="822"/>
-      <Unknown index="823"/>
-      <Unknown index="824"/>
-      <Unknown index="825"/>
-      <Unknown index="826"/>
-      <Unknown index="827"/>
-      <Unknown index="828"/>
-      <Unknown index="829"/>
-      <Unknown index="830"/>
-      <Unknown index="831"/>
-      <Unknown index="832"/>
-      <Unknown index="833"/>
-      <Unknown index="834"/>
-      <Unknown index="835"/>
-      <Unknown index="836"/>
-      <Unknown index="837"/>
-      <Unknown index="838"/>
-      <Unknown index="839"/>
-      <Unknown index="840"/>
-      <Unknown index="841"/>
-      <Unknown index="842"/>
-      <Unknown index="843"/>
-      <Unknown index="844"/>
-      <Unknown index="845"/>
-      <Unknown index="846"/>
-      <Unknown index="847"/>
-      <Unknown index="848"/>
-      <Unknown index="849"/>
-      <Unknown index="850"/>
-      <Unknown index="851"/>
-      <Unknown index="852"/>
-      <Unknown index="853"/>
-      <Unknown index="854"/>
-      <Unknown index="855"/>
-      <Unknown index="856"/>
-      <Unknown index="857"/>
-      <Unknown index="858"/>
-      <Unknown index="859"/>
-      <Unknown index="860"/>
-      <Unknown index="861"/>
-      <Unknown index="862"/>
-      <Unknown index="863"/>
-      <Unknown index="864"/>
-      <Unknown index="865"/>
-      <Unknown index="866"/>
-      <Unknown index="867"/>
-      <Unknown index="868"/>
-      <Unknown index="869"/>
-      <Unknown index="870"/>
-      <Unknown index="871"/>
-      <Unknown index="872"/>
-      <Unknown index="873"/>
-      <Unknown index="874"/>
-      <Unknown index="875"/>
-      <Unknown index="876"/>
-      <Unknown index="877"/>
-      <Unknown index="878"/>
-      <Unknown index="879"/>
-      <Unknown index="880"/>
-      <Unknown index="881"/>
-      <Unknown index="882"/>
-      <Unknown index="883"/>
-      <Unknown index="884"/>
-      <Unknown index="885"/>
-      <Unknown index="886"/>
-      <Unknown index="887"/>
-      <Unknown index="888"/>
-      <Unknown index="889"/>
-      <Unknown index="890"/>
-      <Unknown index="891"/>
-      <Unknown index="892"/>
-      <Unknown index="893"/>
-      <Unknown index="894"/>
-      <Unknown index="895"/>
-      <Unknown index="896"/>
-      <Unknown index="897"/>
-      <Unknown index="898"/>
-      <Unknown index="899"/>
-      <Unknown index="900"/>
-      <Unknown index="901"/>
-      <Unknown index="902"/>
-      <Unknown index="903"/>
-      <Unknown index="904"/>
-      <Unknown index="905"/>
-      <Unknown index="906"/>
-      <Unknown index="907"/>
-      <Unknown index="908"/>
-      <Unknown index="909"/>
-      <Unknown index="910"/>
-      <Unknown index="911"/>
-      <Unknown index="912"/>
-      <Unknown index="913"/>
-      <Unknown index="914"/>
-      <Unknown index="915"/>
-      <Unknown index="916"/>
-      <Unknown index="917"/>
-      <Unknown index="918"/>
-      <Unknown index="919"/>
-      <Unknown index="920"/>
-      <Unknown index="921"/>
-      <Unknown index="922"/>
-      <Unknown index="923"/>
-      <Unknown index="924"/>
-      <Unknown index="925"/>
-      <Unknown index="926"/>
-      <Unknown index="927"/>
-      <Unknown index="928"/>
-      <Unknown index="929"/>
-      <Unknown index="930"/>
-      <Unknown index="931"/>
-      <Unknown index="932"/>
-      <Unknown index="933"/>
-      <Unknown index="934"/>
-      <Unknown index="935"/>
-      <Unknown index="936"/>
-      <Unknown index="937"/>
-      <Unknown index="938"/>
-      <Unknown index="939"/>
-      <Unknown index="940"/>
-      <Unknown index="941"/>
-      <Unknown index="942"/>
-      <Unknown index="943"/>
-      <Unknown index="944"/>
-      <Unknown index="945"/>
-      <Unknown index="946"/>
-      <Unknown index="947"/>
-      <Unknown index="948"/>
-      <Unknown index="949"/>
-      <Unknown index="950"/>
-      <Unknown index="951"/>
-      <Unknown index="952"/>
-      <Unknown index="953"/>
-      <Unknown index="954"/>
-      <Unknown index="955"/>
-      <Unknown index="956"/>
-      <Unknown index="957"/>
-      <Unknown index="958"/>
-      <Unknown index="959"/>
-      <Unknown index="960"/>
-      <Unknown index="961"/>
-      <Unknown index="962"/>
-      <Unknown index="963"/>
-      <Unknown index="964"/>
-      <Unknown index="965"/>
-      <Unknown index="966"/>
-      <Unknown index="967"/>
-      <Unknown index="968"/>
-      <Unknown index="969"/>
-      <Unknown index="970"/>
-      <Unknown index="971"/>
-      <Unknown index="972"/>
-      <Unknown index="973"/>
-      <Unknown index="974"/>
-      <Unknown index="975"/>
-      <Unknown index="976"/>
-      <Unknown index="977"/>
-      <Unknown index="978"/>
-      <Unknown index="979"/>
-      <Unknown index="980"/>
-      <Unknown index="981"/>
-      <Unknown index="982"/>
-      <Unknown index="983"/>
-      <Unknown index="984"/>
-      <Unknown index="985"/>
-      <Unknown index="986"/>
-      <Unknown index="987"/>
-      <Unknown index="988"/>
-      <Unknown index="989"/>
-      <Unknown index="990"/>
-      <Unknown index="991"/>
-      <Unknown index="992"/>
-      <Unknown index="993"/>
-      <Unknown index="994"/>
-      <Unknown index="995"/>
-      <Unknown index="996"/>
-      <Unknown index="997"/>
-      <Unknown index="998"/>
-      <Unknown index="999"/>
-      <Unknown index="1000"/>
-      <Unknown index="1001"/>
-      <Unknown index="1002"/>
-      <Unknown index="1003"/>
-      <Unknown index="1004"/>
-      <Unknown index="1005"/>
-      <Unknown index="1006"/>
-      <Unknown index="1007"/>
-      <Unknown index="1008"/>
-      <Unknown index="1009"/>
-      <Unknown index="1010"/>
-      <Unknown index="1011"/>
-      <Unknown index="1012"/>
-      <Unknown index="1013"/>
-      <Unknown index="1014"/>
-      <Unknown index="1015"/>
-      <Unknown index="1016"/>
-      <Unknown index="1017"/>
-      <Unknown index="1018"/>
-      <Unknown index="1019"/>
-      <Unknown index="1020"/>
-      <Unknown index="1021"/>
-      <Unknown index="1022"/>
-      <Unknown index="1023"/>
-      <Unknown index="1024"/>
-      <Unknown index="1025"/>
-      <Unknown index="1026"/>
-      <Unknown index="1027"/>
-      <Unknown index="1028"/>
-      <Unknown index="1029"/>
-      <Unknown index="1030"/>
-      <Unknown index="1031"/>
-      <Unknown index="1032"/>
-      <Unknown index="1033"/>
-      <Unknown index="1034"/>
-      <Unknown index="1035"/>
-      <Unknown index="1036"/>
-      <Unknown index="1037"/>
-      <Unknown index="1038"/>
-      <Unknown index="1039"/>
-      <Unknown index="1040"/>
-      <Unknown index="1041"/>
-      <Unknown index="1042"/>
-      <Unknown index="1043"/>
-      <Unknown index="1044"/>
-      <Unknown index="1045"/>
-      <Unknown index="1046"/>
-      <Unknown index="1047"/>
-      <Unknown index="1048"/>
-      <Unknown index="1049"/>
-      <Unknown index="1050"/>
-      <Unknown index="1051"/>
-      <Unknown index="1052"/>
-      <Unknown index="1053"/>
-      <Unknown index="1054"/>
-      <Unknown index="1055"/>
-      <Unknown index="1056"/>
-      <Unknown index="1057"/>
-      <Unknown index="1058"/>
-      <Unknown index="1059"/>
-      <Unknown index="1060"/>
-      <Unknown index="1061"/>
-      <Unknown index="1062"/>
-      <Unknown index="1063"/>
-      <Unknown index="1064"/>
-      <Unknown index="1065"/>
-      <Unknown index="1066"/>
-      <Unknown index="1067"/>
-      <Unknown index="1068"/>
-      <Unknown index="1069"/>
-      <Unknown index="1070"/>
-      <Unknown index="1071"/>
-      <Unknown index="1072"/>
-      <Unknown index="1073"/>
-      <Unknown index="1074"/>
-      <Unknown index="1075"/>
-      <Unknown index="1076"/>
-      <Unknown index="1077"/>
-      <Unknown index="1078"/>
-      <Unknown index="1079"/>
-      <Unknown index="1080"/>
-      <Unknown index="1081"/>
-      <Unknown index="1082"/>
-      <Unknown index="1083"/>
-      <Unknown index="1084"/>
-      <Unknown index="1085"/>
-      <Unknown index="1086"/>
-      <Unknown index="1087"/>
-      <Unknown index="1088"/>
-      <Unknown index="1089"/>
-      <Unknown index="1090"/>
-      <Unknown index="1091"/>
-      <Unknown index="1092"/>
-      <Unknown index="1093"/>
-      <Unknown index="1094"/>
-      <Unknown index="1095"/>
-      <Unknown index="1096"/>
-      <Unknown index="1097"/>
-      <Unknown index="1098"/>
-      <Unknown index="1099"/>
-      <Unknown index="1100"/>
-      <Unknown index="1101"/>
-      <Unknown index="1102"/>
-      <Unknown index="1103"/>
-      <Unknown index="1104"/>
-      <Unknown index="1105"/>
-      <Unknown index="1106"/>
-      <Unknown index="1107"/>
-      <Unknown index="1108"/>
-      <Unknown index="1109"/>
-      <Unknown index="1110"/>
-      <Unknown index="1111"/>
-      <Unknown index="1112"/>
-      <Unknown index="1113"/>
-      <Unknown index="1114"/>
-      <Unknown index="1115"/>
-      <Unknown index="1116"/>
-      <Unknown index="1117"/>
-      <Unknown index="1118"/>
-      <Unknown index="1119"/>
-      <Unknown index="1120"/>
-      <Unknown index="1121"/>
-      <Unknown index="1122"/>
-      <Unknown index="1123"/>
-      <Unknown index="1124"/>
-      <Unknown index="1125"/>
-      <Unknown index="1126"/>
-      <Unknown index="1127"/>
-      <Unknown index="1128"/>
-      <Unknown index="1129"/>
-      <Unknown index="1130"/>
-      <Unknown index="1131"/>
-      <Unknown index="1132"/>
-      <Unknown index="1133"/>
-      <Unknown index="1134"/>
-      <Unknown index="1135"/>
-      <Unknown index="1136"/>
-      <Unknown index="1137"/>
-      <Unknown index="1138"/>
-      <Unknown index="1139"/>
-      <Unknown index="1140"/>
-      <Unknown index="1141"/>
-      <Unknown index="1142"/>
-      <Unknown index="1143"/>
-      <Unknown index="1144"/>
-      <Unknown index="1145"/>
-      <Unknown index="1146"/>
-      <Unknown index="1147"/>
-      <Unknown index="1148"/>
-      <Unknown index="1149"/>
-      <Unknown index="1150"/>
-      <Unknown index="1151"/>
-      <Unknown index="1152"/>
-      <Unknown index="1153"/>
-      <Unknown index="1154"/>
-      <Unknown index="1155"/>
-      <Unknown index="1156"/>
-      <Unknown index="1157"/>
-      <Unknown index="1158"/>
-      <Unknown index="1159"/>
-      <Unknown index="1160"/>
-      <Unknown index="1161"/>
-      <Unknown index="1162"/>
-      <Unknown index="1163"/>
-      <Unknown index="1164"/>
-      <Unknown index="1165"/>
-      <Unknown index="1166"/>
-      <Unknown index="1167"/>
-      <Unknown index="1168"/>
-      <Unknown index="1169"/>
-      <Unknown index="1170"/>
-      <Unknown index="1171"/>
-      <Unknown index="1172"/>
-      <Unknown index="1173"/>
-      <Unknown index="1174"/>
-      <Unknown index="1175"/>
-      <Unknown index="1176"/>
-      <Unknown index="1177"/>
-      <Unknown index="1178"/>
-      <Unknown index="1179"/>
-      <Unknown index="1180"/>
-      <Unknown index="1181"/>
-      <Unknown index="1182"/>
-      <Unknown index="1183"/>
-      <Unknown index="1184"/>
-      <Unknown index="1185"/>
-      <Unknown index="1186"/>
-      <Unknown index="1187"/>
-      <Unknown index="1188"/>
-      <Unknown index="1189"/>
-      <Unknown index="1190"/>
-      <Unknown index="1191"/>
-      <Unknown index="1192"/>
-      <Unknown index="1193"/>
-      <Unknown index="1194"/>
-      <Unknown index="1195"/>
-      <Unknown index="1196"/>
-      <Unknown index="1197"/>
-      <Unknown index="1198"/>
-      <Unknown index="1199"/>
-      <Unknown index="1200"/>
-      <Unknown index="1201"/>
-      <Unknown index="1202"/>
-      <Unknown index="1203"/>
-      <Unknown index="1204"/>
-      <Unknown index="1205"/>
-      <Unknown index="1206"/>
-      <Unknown index="1207"/>
-      <Unknown index="1208"/>
-      <Unknown index="1209"/>
-      <Unknown index="1210"/>
-      <Unknown index="1211"/>
-      <Unknown index="1212"/>
-      <Unknown index="1213"/>
-      <Unknown index="1214"/>
-      <Unknown index="1215"/>
-      <Unknown index="1216"/>
-      <Unknown index="1217"/>
-      <Unknown index="1218"/>
-      <Unknown index="1219"/>
-      <Unknown index="1220"/>
-      <Unknown index="1221"/>
-      <Unknown index="1222"/>
-      <Unknown index="1223"/>
-      <Unknown index="1224"/>
-      <Unknown index="1225"/>
-      <Unknown index="1226"/>
-      <Unknown index="1227"/>
-      <Unknown index="1228"/>
-      <Unknown index="1229"/>
-      <Unknown index="1230"/>
-      <Unknown index="1231"/>
-      <Unknown index="1232"/>
-      <Unknown index="1233"/>
-      <Unknown index="1234"/>
-      <Unknown index="1235"/>
-      <Unknown index="1236"/>
-      <Unknown index="1237"/>
-      <Unknown index="1238"/>
-      <Unknown index="1239"/>
-      <Unknown index="1240"/>
-      <Unknown index="1241"/>
-      <Unknown index="1242"/>
-      <Unknown index="1243"/>
-      <Unknown index="1244"/>
-      <Unknown index="1245"/>
-      <Unknown index="1246"/>
-      <Unknown index="1247"/>
-      <Unknown index="1248"/>
-      <Unknown index="1249"/>
-      <Unknown index="1250"/>
-      <Unknown index="1251"/>
-      <Unknown index="1252"/>
-      <Unknown index="1253"/>
-      <Unknown index="1254"/>
-      <Unknown index="1255"/>
-      <Unknown index="1256"/>
-      <Unknown index="1257"/>
-      <Unknown index="1258"/>
-      <Unknown index="1259"/>
-      <Unknown index="1260"/>
-      <Unknown index="1261"/>
-      <Unknown index="1262"/>
-      <Unknown index="1263"/>
-      <Unknown index="1264"/>
-      <Unknown index="1265"/>
-      <Unknown index="1266"/>
-      <Unknown index="1267"/>
-      <Unknown index="1268"/>
-      <Unknown index="1269"/>
-      <Unknown index="1270"/>
-      <Unknown index="1271"/>
-      <Unknown index="1272"/>
-      <Unknown index="1273"/>
-      <Unknown index="1274"/>
-      <Unknown index="1275"/>
-      <Unknown index="1276"/>
-      <Unknown index="1277"/>
-      <Unknown index="1278"/>
-      <Unknown index="1279"/>
-      <Unknown index="1280"/>
-      <Unknown index="1281"/>
-      <Unknown index="1282"/>
-      <Unknown index="1283"/>
-      <Unknown index="1284"/>
-      <Unknown index="1285"/>
-      <Unknown index="1286"/>
-      <Unknown index="1287"/>
-      <Unknown index="1288"/>
-      <Unknown index="1289"/>
-      <Unknown index="1290"/>
-      <Unknown index="1291"/>
-      <Unknown index="1292"/>
-      <Unknown index="1293"/>
-      <Unknown index="1294"/>
-      <Unknown index="1295"/>
-      <Unknown index="1296"/>
-      <Unknown index="1297"/>
-      <Unknown index="1298"/>
-      <Unknown index="1299"/>
-      <Unknown index="1300"/>
-      <Unknown index="1301"/>
-      <Unknown index="1302"/>
-      <Unknown index="1303"/>
-      <Unknown index="1304"/>
-      <Unknown index="1305"/>
-      <Unknown index="1306"/>
-      <Unknown index="1307"/>
-      <Unknown index="1308"/>
-      <Unknown index="1309"/>
-      <Unknown index="1310"/>
-      <Unknown index="1311"/>
-      <Unknown index="1312"/>
-      <Unknown index="1313"/>
-      <Unknown index="1314"/>
-      <Unknown index="1315"/>
-      <Unknown index="1316"/>
-      <Unknown index="1317"/>
-      <Unknown index="1318"/>
-      <Unknown index="1319"/>
-      <Unknown index="1320"/>
-      <Unknown index="1321"/>
-      <Unknown index="1322"/>
-      <Unknown index="1323"/>
-      <Unknown index="1324"/>
-      <Unknown index="1325"/>
-      <Unknown index="1326"/>
-      <Unknown index="1327"/>
-      <Unknown index="1328"/>
-      <Unknown index="1329"/>
-      <Unknown index="1330"/>
-      <Unknown index="1331"/>
-      <Unknown index="1332"/>
-      <Unknown index="1333"/>
-      <Unknown index="1334"/>
-      <Unknown index="1335"/>
-      <Unknown index="1336"/>
-      <Unknown index="1337"/>
-      <Unknown index="1338"/>
-      <Unknown index="1339"/>
-      <Unknown index="1340"/>
-      <Unknown index="1341"/>
-      <Unknown index="1342"/>
-      <Unknown index="1343"/>
-      <Unknown index="1344"/>
-      <Unknown index="1345"/>
-      <Unknown index="1346"/>
-      <Unknown index="1347"/>
-      <Unknown index="1348"/>
-      <Unknown index="1349"/>
-      <Unknown index="1350"/>
-      <Unknown index="1351"/>
-      <Unknown index="1352"/>
-      <Unknown index="1353"/>
-      <Unknown index="1354"/>
-      <Unknown index="1355"/>
-      <Unknown index="1356"/>
-      <Unknown index="1357"/>
-      <Unknown index="1358"/>
-      <Unknown index="1359"/>
-      <Unknown index="1360"/>
-      <Unknown index="1361"/>
-      <Unknown index="1362"/>
-      <Unknown index="1363"/>
-      <Unknown index="1364"/>
-      <Unknown index="1365"/>
-      <Unknown index="1366"/>
-      <Unknown index="1367"/>
-      <Unknown index="1368"/>
-      <Unknown index="1369"/>
-      <Unknown index="1370"/>
-      <Unknown index="1371"/>
-      <Unknown index="1372"/>
+      <Unknown index="144" dependencies="" dependenciesKind=""/>
+      <Unknown index="145" dependencies="" dependenciesKind=""/>
+      <Unknown index="146" dependencies="" dependenciesKind=""/>
+      <Unknown index="147" dependencies="" dependenciesKind=""/>
+      <Unknown index="148" dependencies="" dependenciesKind=""/>
+      <Unknown index="149" dependencies="" dependenciesKind=""/>
+      <Unknown index="150" dependencies="" dependenciesKind=""/>
+      <Unknown index="151" dependencies="" dependenciesKind=""/>
+      <Unknown index="152" dependencies="" dependenciesKind=""/>
+      <Unknown index="153" dependencies="" dependenciesKind=""/>
+      <Unknown index="154" dependencies="" dependenciesKind=""/>
+      <Unknown index="155" dependencies="" dependenciesKind=""/>
+      <Unknown index="156" dependencies="" dependenciesKind=""/>
+      <Unknown index="157" dependencies="" dependenciesKind=""/>
+      <Unknown index="158" dependencies="" dependenciesKind=""/>
+      <Unknown index="159" dependencies="" dependenciesKind=""/>
+      <Unknown index="160" dependencies="" dependenciesKind=""/>
+      <Unknown index="161" dependencies="" dependenciesKind=""/>
+      <Unknown index="162" dependencies="" dependenciesKind=""/>
+      <Unknown index="163" dependencies="" dependenciesKind=""/>
+      <Unknown index="164" dependencies="" dependenciesKind=""/>
+      <Unknown index="165" dependencies="" dependenciesKind=""/>
+      <Unknown index="166" dependencies="" dependenciesKind=""/>
+      <Unknown index="167" dependencies="" dependenciesKind=""/>
+      <Unknown index="168" dependencies="" dependenciesKind=""/>
+      <Unknown index="169" dependencies="" dependenciesKind=""/>
+      <Unknown index="170" dependencies="" dependenciesKind=""/>
+      <Unknown index="171" dependencies="" dependenciesKind=""/>
+      <Unknown index="172" dependencies="" dependenciesKind=""/>
+      <Unknown index="173" dependencies="" dependenciesKind=""/>
+      <Unknown index="174" dependencies="" dependenciesKind=""/>
+      <Unknown index="175" dependencies="" dependenciesKind=""/>
+      <Unknown index="176" dependencies="" dependenciesKind=""/>
+      <Unknown index="177" dependencies="" dependenciesKind=""/>
+      <Unknown index="178" dependencies="" dependenciesKind=""/>
+      <Unknown index="179" dependencies="" dependenciesKind=""/>
+      <Unknown index="180" dependencies="" dependenciesKind=""/>
+      <Unknown index="181" dependencies="" dependenciesKind=""/>
+      <Unknown index="182" dependencies="" dependenciesKind=""/>
+      <Unknown index="183" dependencies="" dependenciesKind=""/>
+      <Unknown index="184" dependencies="" dependenciesKind=""/>
+      <Unknown index="185" dependencies="" dependenciesKind=""/>
+      <Unknown index="186" dependencies="" dependenciesKind=""/>
+      <Unknown index="187" dependencies="" dependenciesKind=""/>
+      <Unknown index="188" dependencies="" dependenciesKind=""/>
+      <Unknown index="189" dependencies="" dependenciesKind=""/>
+      <Unknown index="190" dependencies="" dependenciesKind=""/>
+      <Unknown index="191" dependencies="" dependenciesKind=""/>
+      <Unknown index="192" dependencies="" dependenciesKind=""/>
+      <Unknown index="193" dependencies="" dependenciesKind=""/>
+      <Unknown index="194" dependencies="" dependenciesKind=""/>
+      <Unknown index="195" dependencies="" dependenciesKind=""/>
+      <Unknown index="196" dependencies="" dependenciesKind=""/>
+      <Unknown index="197" dependencies="" dependenciesKind=""/>
+      <Unknown index="198" dependencies="" dependenciesKind=""/>
+      <Unknown index="199" dependencies="" dependenciesKind=""/>
+      <Unknown index="200" dependencies="" dependenciesKind=""/>
+      <Unknown index="201" dependencies="" dependenciesKind=""/>
+      <Unknown index="202" dependencies="" dependenciesKind=""/>
+      <Unknown index="203" dependencies="" dependenciesKind=""/>
+      <Unknown index="204" dependencies="" dependenciesKind=""/>
+      <Unknown index="205" dependencies="" dependenciesKind=""/>
+      <Unknown index="206" dependencies="" dependenciesKind=""/>
+      <Unknown index="207" dependencies="" dependenciesKind=""/>
+      <Unknown index="208" dependencies="" dependenciesKind=""/>
+      <Unknown index="209" dependencies="" dependenciesKind=""/>
+      <Unknown index="210" dependencies="" dependenciesKind=""/>
+      <Unknown index="211" dependencies="" dependenciesKind=""/>
+      <Unknown index="212" dependencies="" dependenciesKind=""/>
+      <Unknown index="213" dependencies="" dependenciesKind=""/>
+      <Unknown index="214" dependencies="" dependenciesKind=""/>
+      <Unknown index="215" dependencies="" dependenciesKind=""/>
+      <Unknown index="216" dependencies="" dependenciesKind=""/>
+      <Unknown index="217" dependencies="" dependenciesKind=""/>
+      <Unknown index="218" dependencies="" dependenciesKind=""/>
+      <Unknown index="219" dependencies="" dependenciesKind=""/>
+      <Unknown index="220" dependencies="" dependenciesKind=""/>
+      <Unknown index="221" dependencies="" dependenciesKind=""/>
+      <Unknown index="222" dependencies="" dependenciesKind=""/>
+      <Unknown index="223" dependencies="" dependenciesKind=""/>
+      <Unknown index="224" dependencies="" dependenciesKind=""/>
+      <Unknown index="225" dependencies="" dependenciesKind=""/>
+      <Unknown index="226" dependencies="" dependenciesKind=""/>
+      <Unknown index="227" dependencies="" dependenciesKind=""/>
+      <Unknown index="228" dependencies="" dependenciesKind=""/>
+      <Unknown index="229" dependencies="" dependenciesKind=""/>
+      <Unknown index="230" dependencies="" dependenciesKind=""/>
+      <Unknown index="231" dependencies="" dependenciesKind=""/>
+      <Unknown index="232" dependencies="" dependenciesKind=""/>
+      <Unknown index="233" dependencies="" dependenciesKind=""/>
+      <Unknown index="234" dependencies="" dependenciesKind=""/>
+      <Unknown index="235" dependencies="" dependenciesKind=""/>
+      <Unknown index="236" dependencies="" dependenciesKind=""/>
+      <Unknown index="237" dependencies="" dependenciesKind=""/>
+      <Unknown index="238" dependencies="" dependenciesKind=""/>
+      <Unknown index="239" dependencies="" dependenciesKind=""/>
+      <Unknown index="240" dependencies="" dependenciesKind=""/>
+      <Unknown index="241" dependencies="" dependenciesKind=""/>
+      <Unknown index="242" dependencies="" dependenciesKind=""/>
+      <Unknown index="243" dependencies="" dependenciesKind=""/>
+      <Unknown index="244" dependencies="" dependenciesKind=""/>
+      <Unknown index="245" dependencies="" dependenciesKind=""/>
+      <Unknown index="246" dependencies="" dependenciesKind=""/>
+      <Unknown index="247" dependencies="" dependenciesKind=""/>
+      <Unknown index="248" dependencies="" dependenciesKind=""/>
+      <Unknown index="249" dependencies="" dependenciesKind=""/>
+      <Unknown index="250" dependencies="" dependenciesKind=""/>
+      <Unknown index="251" dependencies="" dependenciesKind=""/>
+      <Unknown index="252" dependencies="" dependenciesKind=""/>
+      <Unknown index="253" dependencies="" dependenciesKind=""/>
+      <Unknown index="254" dependencies="" dependenciesKind=""/>
+      <Unknown index="255" dependencies="" dependenciesKind=""/>
+      <Unknown index="256" dependencies="" dependenciesKind=""/>
+      <Unknown index="257" dependencies="" dependenciesKind=""/>
+      <Unknown index="258" dependencies="" dependenciesKind=""/>
+      <Unknown index="259" dependencies="" dependenciesKind=""/>
+      <Unknown index="260" dependencies="" dependenciesKind=""/>
+      <Unknown index="261" dependencies="" dependenciesKind=""/>
+      <Unknown index="262" dependencies="" dependenciesKind=""/>
+      <Unknown index="263" dependencies="" dependenciesKind=""/>
+      <Unknown index="264" dependencies="" dependenciesKind=""/>
+      <Unknown index="265" dependencies="" dependenciesKind=""/>
+      <Unknown index="266" dependencies="" dependenciesKind=""/>
+      <Unknown index="267" dependencies="" dependenciesKind=""/>
+      <Unknown index="268" dependencies="" dependenciesKind=""/>
+      <Unknown index="269" dependencies="" dependenciesKind=""/>
+      <Unknown index="270" dependencies="" dependenciesKind=""/>
+      <Unknown index="271" dependencies="" dependenciesKind=""/>
+      <Unknown index="272" dependencies="" dependenciesKind=""/>
+      <Unknown index="273" dependencies="" dependenciesKind=""/>
+      <Unknown index="274" dependencies="" dependenciesKind=""/>
+      <Unknown index="275" dependencies="" dependenciesKind=""/>
+      <Unknown index="276" dependencies="" dependenciesKind=""/>
+      <Unknown index="277" dependencies="" dependenciesKind=""/>
+      <Unknown index="278" dependencies="" dependenciesKind=""/>
+      <Unknown index="279" dependencies="" dependenciesKind=""/>
+      <Unknown index="280" dependencies="" dependenciesKind=""/>
+      <Unknown index="281" dependencies="" dependenciesKind=""/>
+      <Unknown index="282" dependencies="" dependenciesKind=""/>
+      <Unknown index="283" dependencies="" dependenciesKind=""/>
+      <Unknown index="284" dependencies="" dependenciesKind=""/>
+      <Unknown index="285" dependencies="" dependenciesKind=""/>
+      <Unknown index="286" dependencies="" dependenciesKind=""/>
+      <Unknown index="287" dependencies="" dependenciesKind=""/>
+      <Unknown index="288" dependencies="" dependenciesKind=""/>
+      <Unknown index="289" dependencies="" dependenciesKind=""/>
+      <Unknown index="290" dependencies="" dependenciesKind=""/>
+      <Unknown index="291" dependencies="" dependenciesKind=""/>
+      <Unknown index="292" dependencies="" dependenciesKind=""/>
+      <Unknown index="293" dependencies="" dependenciesKind=""/>
+      <Unknown index="294" dependencies="" dependenciesKind=""/>
+      <Unknown index="295" dependencies="" dependenciesKind=""/>
+      <Unknown index="296" dependencies="" dependenciesKind=""/>
+      <Unknown index="297" dependencies="" dependenciesKind=""/>
+      <Unknown index="298" dependencies="" dependenciesKind=""/>
+      <Unknown index="299" dependencies="" dependenciesKind=""/>
+      <Unknown index="300" dependencies="" dependenciesKind=""/>
+      <Unknown index="301" dependencies="" dependenciesKind=""/>
+      <Unknown index="302" dependencies="" dependenciesKind=""/>
+      <Unknown index="303" dependencies="" dependenciesKind=""/>
+      <Unknown index="304" dependencies="" dependenciesKind=""/>
+      <Unknown index="305" dependencies="" dependenciesKind=""/>
+      <Unknown index="306" dependencies="" dependenciesKind=""/>
+      <Unknown index="307" dependencies="" dependenciesKind=""/>
+      <Unknown index="308" dependencies="" dependenciesKind=""/>
+      <Unknown index="309" dependencies="" dependenciesKind=""/>
+      <Unknown index="310" dependencies="" dependenciesKind=""/>
+      <Unknown index="311" dependencies="" dependenciesKind=""/>
+      <Unknown index="312" dependencies="" dependenciesKind=""/>
+      <Unknown index="313" dependencies="" dependenciesKind=""/>
+      <Unknown index="314" dependencies="" dependenciesKind=""/>
+      <Unknown index="315" dependencies="" dependenciesKind=""/>
+      <Unknown index="316" dependencies="" dependenciesKind=""/>
+      <Unknown index="317" dependencies="" dependenciesKind=""/>
+      <Unknown index="318" dependencies="" dependenciesKind=""/>
+      <Unknown index="319" dependencies="" dependenciesKind=""/>
+      <Unknown index="320" dependencies="" dependenciesKind=""/>
+      <Unknown index="321" dependencies="" dependenciesKind=""/>
+      <Unknown index="322" dependencies="" dependenciesKind=""/>
+      <Unknown index="323" dependencies="" dependenciesKind=""/>
+      <Unknown index="324" dependencies="" dependenciesKind=""/>
+      <Unknown index="325" dependencies="" dependenciesKind=""/>
+      <Unknown index="326" dependencies="" dependenciesKind=""/>
+      <Unknown index="327" dependencies="" dependenciesKind=""/>
+      <Unknown index="328" dependencies="" dependenciesKind=""/>
+      <Unknown index="329" dependencies="" dependenciesKind=""/>
+      <Unknown index="330" dependencies="" dependenciesKind=""/>
+      <Unknown index="331" dependencies="" dependenciesKind=""/>
+      <Unknown index="332" dependencies="" dependenciesKind=""/>
+      <Unknown index="333" dependencies="" dependenciesKind=""/>
+      <Unknown index="334" dependencies="" dependenciesKind=""/>
+      <Unknown index="335" dependencies="" dependenciesKind=""/>
+      <Unknown index="336" dependencies="" dependenciesKind=""/>
+      <Unknown index="337" dependencies="" dependenciesKind=""/>
+      <Unknown index="338" dependencies="" dependenciesKind=""/>
+      <Unknown index="339" dependencies="" dependenciesKind=""/>
+      <Unknown index="340" dependencies="" dependenciesKind=""/>
+      <Unknown index="341" dependencies="" dependenciesKind=""/>
+      <Unknown index="342" dependencies="" dependenciesKind=""/>
+      <Unknown index="343" dependencies="" dependenciesKind=""/>
+      <Unknown index="344" dependencies="" dependenciesKind=""/>
+      <Unknown index="345" dependencies="" dependenciesKind=""/>
+      <Unknown index="346" dependencies="" dependenciesKind=""/>
+      <Unknown index="347" dependencies="" dependenciesKind=""/>
+      <Unknown index="348" dependencies="" dependenciesKind=""/>
+      <Unknown index="349" dependencies="" dependenciesKind=""/>
+      <Unknown index="350" dependencies="" dependenciesKind=""/>
+      <Unknown index="351" dependencies="" dependenciesKind=""/>
+      <Unknown index="352" dependencies="" dependenciesKind=""/>
+      <Unknown index="353" dependencies="" dependenciesKind=""/>
+      <Unknown index="354" dependencies="" dependenciesKind=""/>
+      <Unknown index="355" dependencies="" dependenciesKind=""/>
+      <Unknown index="356" dependencies="" dependenciesKind=""/>
+      <Unknown index="357" dependencies="" dependenciesKind=""/>
+      <Unknown index="358" dependencies="" dependenciesKind=""/>
+      <Unknown index="359" dependencies="" dependenciesKind=""/>
+      <Unknown index="360" dependencies="" dependenciesKind=""/>
+      <Unknown index="361" dependencies="" dependenciesKind=""/>
+      <Unknown index="362" dependencies="" dependenciesKind=""/>
+      <Unknown index="363" dependencies="" dependenciesKind=""/>
+      <Unknown index="364" dependencies="" dependenciesKind=""/>
+      <Unknown index="365" dependencies="" dependenciesKind=""/>
+      <Unknown index="366" dependencies="" dependenciesKind=""/>
+      <Unknown index="367" dependencies="" dependenciesKind=""/>
+      <Unknown index="368" dependencies="" dependenciesKind=""/>
+      <Unknown index="369" dependencies="" dependenciesKind=""/>
+      <Unknown index="370" dependencies="" dependenciesKind=""/>
+      <Unknown index="371" dependencies="" dependenciesKind=""/>
+      <Unknown index="372" dependencies="" dependenciesKind=""/>
+      <Unknown index="373" dependencies="" dependenciesKind=""/>
+      <Unknown index="374" dependencies="" dependenciesKind=""/>
+      <Unknown index="375" dependencies="" dependenciesKind=""/>
+      <Unknown index="376" dependencies="" dependenciesKind=""/>
+      <Unknown index="377" dependencies="" dependenciesKind=""/>
+      <Unknown index="378" dependencies="" dependenciesKind=""/>
+      <Unknown index="379" dependencies="" dependenciesKind=""/>
+      <Unknown index="380" dependencies="" dependenciesKind=""/>
+      <Unknown index="381" dependencies="" dependenciesKind=""/>
+      <Unknown index="382" dependencies="" dependenciesKind=""/>
+      <Unknown index="383" dependencies="" dependenciesKind=""/>
+      <Unknown index="384" dependencies="" dependenciesKind=""/>
+      <Unknown index="385" dependencies="" dependenciesKind=""/>
+      <Unknown index="386" dependencies="" dependenciesKind=""/>
+      <Unknown index="387" dependencies="" dependenciesKind=""/>
+      <Unknown index="388" dependencies="" dependenciesKind=""/>
+      <Unknown index="389" dependencies="" dependenciesKind=""/>
+      <Unknown index="390" dependencies="" dependenciesKind=""/>
+      <Unknown index="391" dependencies="" dependenciesKind=""/>
+      <Unknown index="392" dependencies="" dependenciesKind=""/>
+      <Unknown index="393" dependencies="" dependenciesKind=""/>
+      <Unknown index="394" dependencies="" dependenciesKind=""/>
+      <Unknown index="395" dependencies="" dependenciesKind=""/>
+      <Unknown index="396" dependencies="" dependenciesKind=""/>
+      <Unknown index="397" dependencies="" dependenciesKind=""/>
+      <Unknown index="398" dependencies="" dependenciesKind=""/>
+      <Unknown index="399" dependencies="" dependenciesKind=""/>
+      <Unknown index="400" dependencies="" dependenciesKind=""/>
+      <Unknown index="401" dependencies="" dependenciesKind=""/>
+      <Unknown index="402" dependencies="" dependenciesKind=""/>
+      <Unknown index="403" dependencies="" dependenciesKind=""/>
+      <Unknown index="404" dependencies="" dependenciesKind=""/>
+      <Unknown index="405" dependencies="" dependenciesKind=""/>
+      <Unknown index="406" dependencies="" dependenciesKind=""/>
+      <Unknown index="407" dependencies="" dependenciesKind=""/>
+      <Unknown index="408" dependencies="" dependenciesKind=""/>
+      <Unknown index="409" dependencies="" dependenciesKind=""/>
+      <Unknown index="410" dependencies="" dependenciesKind=""/>
+      <Unknown index="411" dependencies="" dependenciesKind=""/>
+      <Unknown index="412" dependencies="" dependenciesKind=""/>
+      <Unknown index="413" dependencies="" dependenciesKind=""/>
+      <Unknown index="414" dependencies="" dependenciesKind=""/>
+      <Unknown index="415" dependencies="" dependenciesKind=""/>
+      <Unknown index="416" dependencies="" dependenciesKind=""/>
+      <Unknown index="417" dependencies="" dependenciesKind=""/>
+      <Unknown index="418" dependencies="" dependenciesKind=""/>
+      <Unknown index="419" dependencies="" dependenciesKind=""/>
+      <Unknown index="420" dependencies="" dependenciesKind=""/>
+      <Unknown index="421" dependencies="" dependenciesKind=""/>
+      <Unknown index="422" dependencies="" dependenciesKind=""/>
+      <Unknown index="423" dependencies="" dependenciesKind=""/>
+      <Unknown index="424" dependencies="" dependenciesKind=""/>
+      <Unknown index="425" dependencies="" dependenciesKind=""/>
+      <Unknown index="426" dependencies="" dependenciesKind=""/>
+      <Unknown index="427" dependencies="" dependenciesKind=""/>
+      <Unknown index="428" dependencies="" dependenciesKind=""/>
+      <Unknown index="429" dependencies="" dependenciesKind=""/>
+      <Unknown index="430" dependencies="" dependenciesKind=""/>
+      <Unknown index="431" dependencies="" dependenciesKind=""/>
+      <Unknown index="432" dependencies="" dependenciesKind=""/>
+      <Unknown index="433" dependencies="" dependenciesKind=""/>
+      <Unknown index="434" dependencies="" dependenciesKind=""/>
+      <Unknown index="435" dependencies="" dependenciesKind=""/>
+      <Unknown index="436" dependencies="" dependenciesKind=""/>
+      <Unknown index="437" dependencies="" dependenciesKind=""/>
+      <Unknown index="438" dependencies="" dependenciesKind=""/>
+      <Unknown index="439" dependencies="" dependenciesKind=""/>
+      <Unknown index="440" dependencies="" dependenciesKind=""/>
+      <Unknown index="441" dependencies="" dependenciesKind=""/>
+      <Unknown index="442" dependencies="" dependenciesKind=""/>
+      <Unknown index="443" dependencies="" dependenciesKind=""/>
+      <Unknown index="444" dependencies="" dependenciesKind=""/>
+      <Unknown index="445" dependencies="" dependenciesKind=""/>
+      <Unknown index="446" dependencies="" dependenciesKind=""/>
+      <Unknown index="447" dependencies="" dependenciesKind=""/>
+      <Unknown index="448" dependencies="" dependenciesKind=""/>
+      <Unknown index="449" dependencies="" dependenciesKind=""/>
+      <Unknown index="450" dependencies="" dependenciesKind=""/>
+      <Unknown index="451" dependencies="" dependenciesKind=""/>
+      <Unknown index="452" dependencies="" dependenciesKind=""/>
+      <Unknown index="453" dependencies="" dependenciesKind=""/>
+      <Unknown index="454" dependencies="" dependenciesKind=""/>
+      <Unknown index="455" dependencies="" dependenciesKind=""/>
+      <Unknown index="456" dependencies="" dependenciesKind=""/>
+      <Unknown index="457" dependencies="" dependenciesKind=""/>
+      <Unknown index="458" dependencies="" dependenciesKind=""/>
+      <Unknown index="459" dependencies="" dependenciesKind=""/>
+      <Unknown index="460" dependencies="" dependenciesKind=""/>
+      <Unknown index="461" dependencies="" dependenciesKind=""/>
+      <Unknown index="462" dependencies="" dependenciesKind=""/>
+      <Unknown index="463" dependencies="" dependenciesKind=""/>
+      <Unknown index="464" dependencies="" dependenciesKind=""/>
+      <Unknown index="465" dependencies="" dependenciesKind=""/>
+      <Unknown index="466" dependencies="" dependenciesKind=""/>
+      <Unknown index="467" dependencies="" dependenciesKind=""/>
+      <Unknown index="468" dependencies="" dependenciesKind=""/>
+      <Unknown index="469" dependencies="" dependenciesKind=""/>
+      <Unknown index="470" dependencies="" dependenciesKind=""/>
+      <Unknown index="471" dependencies="" dependenciesKind=""/>
+      <Unknown index="472" dependencies="" dependenciesKind=""/>
+      <Unknown index="473" dependencies="" dependenciesKind=""/>
+      <Unknown index="474" dependencies="" dependenciesKind=""/>
+      <Unknown index="475" dependencies="" dependenciesKind=""/>
+      <Unknown index="476" dependencies="" dependenciesKind=""/>
+      <Unknown index="477" dependencies="" dependenciesKind=""/>
+      <Unknown index="478" dependencies="" dependenciesKind=""/>
+      <Unknown index="479" dependencies="" dependenciesKind=""/>
+      <Unknown index="480" dependencies="" dependenciesKind=""/>
+      <Unknown index="481" dependencies="" dependenciesKind=""/>
+      <Unknown index="482" dependencies="" dependenciesKind=""/>
+      <Unknown index="483" dependencies="" dependenciesKind=""/>
+      <Unknown index="484" dependencies="" dependenciesKind=""/>
+      <Unknown index="485" dependencies="" dependenciesKind=""/>
+      <Unknown index="486" dependencies="" dependenciesKind=""/>
+      <Unknown index="487" dependencies="" dependenciesKind=""/>
+      <Unknown index="488" dependencies="" dependenciesKind=""/>
+      <Unknown index="489" dependencies="" dependenciesKind=""/>
+      <Unknown index="490" dependencies="" dependenciesKind=""/>
+      <Unknown index="491" dependencies="" dependenciesKind=""/>
+      <Unknown index="492" dependencies="" dependenciesKind=""/>
+      <Unknown index="493" dependencies="" dependenciesKind=""/>
+      <Unknown index="494" dependencies="" dependenciesKind=""/>
+      <Unknown index="495" dependencies="" dependenciesKind=""/>
+      <Unknown index="496" dependencies="" dependenciesKind=""/>
+      <Unknown index="497" dependencies="" dependenciesKind=""/>
+      <Unknown index="498" dependencies="" dependenciesKind=""/>
+      <Unknown index="499" dependencies="" dependenciesKind=""/>
+      <Unknown index="500" dependencies="" dependenciesKind=""/>
+      <Unknown index="501" dependencies="" dependenciesKind=""/>
+      <Unknown index="502" dependencies="" dependenciesKind=""/>
+      <Unknown index="503" dependencies="" dependenciesKind=""/>
+      <Unknown index="504" dependencies="" dependenciesKind=""/>
+      <Unknown index="505" dependencies="" dependenciesKind=""/>
+      <Unknown index="506" dependencies="" dependenciesKind=""/>
+      <Unknown index="507" dependencies="" dependenciesKind=""/>
+      <Unknown index="508" dependencies="" dependenciesKind=""/>
+      <Unknown index="509" dependencies="" dependenciesKind=""/>
+      <Unknown index="510" dependencies="" dependenciesKind=""/>
+      <Unknown index="511" dependencies="" dependenciesKind=""/>
+      <Unknown index="512" dependencies="" dependenciesKind=""/>
+      <Unknown index="513" dependencies="" dependenciesKind=""/>
+      <Unknown index="514" dependencies="" dependenciesKind=""/>
+      <Unknown index="515" dependencies="" dependenciesKind=""/>
+      <Unknown index="516" dependencies="" dependenciesKind=""/>
+      <Unknown index="517" dependencies="" dependenciesKind=""/>
+      <Unknown index="518" dependencies="" dependenciesKind=""/>
+      <Unknown index="519" dependencies="" dependenciesKind=""/>
+      <Unknown index="520" dependencies="" dependenciesKind=""/>
+      <Unknown index="521" dependencies="" dependenciesKind=""/>
+      <Unknown index="522" dependencies="" dependenciesKind=""/>
+      <Unknown index="523" dependencies="" dependenciesKind=""/>
+      <Unknown index="524" dependencies="" dependenciesKind=""/>
+      <Unknown index="525" dependencies="" dependenciesKind=""/>
+      <Unknown index="526" dependencies="" dependenciesKind=""/>
+      <Unknown index="527" dependencies="" dependenciesKind=""/>
+      <Unknown index="528" dependencies="" dependenciesKind=""/>
+      <Unknown index="529" dependencies="" dependenciesKind=""/>
+      <Unknown index="530" dependencies="" dependenciesKind=""/>
+      <Unknown index="531" dependencies="" dependenciesKind=""/>
+      <Unknown index="532" dependencies="" dependenciesKind=""/>
+      <Unknown index="533" dependencies="" dependenciesKind=""/>
+      <Unknown index="534" dependencies="" dependenciesKind=""/>
+      <Unknown index="535" dependencies="" dependenciesKind=""/>
+      <Unknown index="536" dependencies="" dependenciesKind=""/>
+      <Unknown index="537" dependencies="" dependenciesKind=""/>
+      <Unknown index="538" dependencies="" dependenciesKind=""/>
+      <Unknown index="539" dependencies="" dependenciesKind=""/>
+      <Unknown index="540" dependencies="" dependenciesKind=""/>
+      <Unknown index="541" dependencies="" dependenciesKind=""/>
+      <Unknown index="542" dependencies="" dependenciesKind=""/>
+      <Unknown index="543" dependencies="" dependenciesKind=""/>
+      <Unknown index="544" dependencies="" dependenciesKind=""/>
+      <Unknown index="545" dependencies="" dependenciesKind=""/>
+      <Unknown index="546" dependencies="" dependenciesKind=""/>
+      <Unknown index="547" dependencies="" dependenciesKind=""/>
+      <Unknown index="548" dependencies="" dependenciesKind=""/>
+      <Unknown index="549" dependencies="" dependenciesKind=""/>
+      <Unknown index="550" dependencies="" dependenciesKind=""/>
+      <Unknown index="551" dependencies="" dependenciesKind=""/>
+      <Unknown index="552" dependencies="" dependenciesKind=""/>
+      <Unknown index="553" dependencies="" dependenciesKind=""/>
+      <Unknown index="554" dependencies="" dependenciesKind=""/>
+      <Unknown index="555" dependencies="" dependenciesKind=""/>
+      <Unknown index="556" dependencies="" dependenciesKind=""/>
+      <Unknown index="557" dependencies="" dependenciesKind=""/>
+      <Unknown index="558" dependencies="" dependenciesKind=""/>
+      <Unknown index="559" dependencies="" dependenciesKind=""/>
+      <Unknown index="560" dependencies="" dependenciesKind=""/>
+      <Unknown index="561" dependencies="" dependenciesKind=""/>
+      <Unknown index="562" dependencies="" dependenciesKind=""/>
+      <Unknown index="563" dependencies="" dependenciesKind=""/>
+      <Unknown index="564" dependencies="" dependenciesKind=""/>
+      <Unknown index="565" dependencies="" dependenciesKind=""/>
+      <Unknown index="566" dependencies="" dependenciesKind=""/>
+      <Unknown index="567" dependencies="" dependenciesKind=""/>
+      <Unknown index="568" dependencies="" dependenciesKind=""/>
+      <Unknown index="569" dependencies="" dependenciesKind=""/>
+      <Unknown index="570" dependencies="" dependenciesKind=""/>
+      <Unknown index="571" dependencies="" dependenciesKind=""/>
+      <Unknown index="572" dependencies="" dependenciesKind=""/>
+      <Unknown index="573" dependencies="" dependenciesKind=""/>
+      <Unknown index="574" dependencies="" dependenciesKind=""/>
+      <Unknown index="575" dependencies="" dependenciesKind=""/>
+      <Unknown index="576" dependencies="" dependenciesKind=""/>
+      <Unknown index="577" dependencies="" dependenciesKind=""/>
+      <Unknown index="578" dependencies="" dependenciesKind=""/>
+      <Unknown index="579" dependencies="" dependenciesKind=""/>
+      <Unknown index="580" dependencies="" dependenciesKind=""/>
+      <Unknown index="581" dependencies="" dependenciesKind=""/>
+      <Unknown index="582" dependencies="" dependenciesKind=""/>
+      <Unknown index="583" dependencies="" dependenciesKind=""/>
+      <Unknown index="584" dependencies="" dependenciesKind=""/>
+      <Unknown index="585" dependencies="" dependenciesKind=""/>
+      <Unknown index="586" dependencies="" dependenciesKind=""/>
+      <Unknown index="587" dependencies="" dependenciesKind=""/>
+      <Unknown index="588" dependencies="" dependenciesKind=""/>
+      <Unknown index="589" dependencies="" dependenciesKind=""/>
+      <Unknown index="590" dependencies="" dependenciesKind=""/>
+      <Unknown index="591" dependencies="" dependenciesKind=""/>
+      <Unknown index="592" dependencies="" dependenciesKind=""/>
+      <Unknown index="593" dependencies="" dependenciesKind=""/>
+      <Unknown index="594" dependencies="" dependenciesKind=""/>
+      <Unknown index="595" dependencies="" dependenciesKind=""/>
+      <Unknown index="596" dependencies="" dependenciesKind=""/>
+      <Unknown index="597" dependencies="" dependenciesKind=""/>
+      <Unknown index="598" dependencies="" dependenciesKind=""/>
+      <Unknown index="599" dependencies="" dependenciesKind=""/>
+      <Unknown index="600" dependencies="" dependenciesKind=""/>
+      <Unknown index="601" dependencies="" dependenciesKind=""/>
+      <Unknown index="602" dependencies="" dependenciesKind=""/>
+      <Unknown index="603" dependencies="" dependenciesKind=""/>
+      <Unknown index="604" dependencies="" dependenciesKind=""/>
+      <Unknown index="605" dependencies="" dependenciesKind=""/>
+      <Unknown index="606" dependencies="" dependenciesKind=""/>
+      <Unknown index="607" dependencies="" dependenciesKind=""/>
+      <Unknown index="608" dependencies="" dependenciesKind=""/>
+      <Unknown index="609" dependencies="" dependenciesKind=""/>
+      <Unknown index="610" dependencies="" dependenciesKind=""/>
+      <Unknown index="611" dependencies="" dependenciesKind=""/>
+      <Unknown index="612" dependencies="" dependenciesKind=""/>
+      <Unknown index="613" dependencies="" dependenciesKind=""/>
+      <Unknown index="614" dependencies="" dependenciesKind=""/>
+      <Unknown index="615" dependencies="" dependenciesKind=""/>
+      <Unknown index="616" dependencies="" dependenciesKind=""/>
+      <Unknown index="617" dependencies="" dependenciesKind=""/>
+      <Unknown index="618" dependencies="" dependenciesKind=""/>
+      <Unknown index="619" dependencies="" dependenciesKind=""/>
+      <Unknown index="620" dependencies="" dependenciesKind=""/>
+      <Unknown index="621" dependencies="" dependenciesKind=""/>
+      <Unknown index="622" dependencies="" dependenciesKind=""/>
+      <Unknown index="623" dependencies="" dependenciesKind=""/>
+      <Unknown index="624" dependencies="" dependenciesKind=""/>
+      <Unknown index="625" dependencies="" dependenciesKind=""/>
+      <Unknown index="626" dependencies="" dependenciesKind=""/>
+      <Unknown index="627" dependencies="" dependenciesKind=""/>
+      <Unknown index="628" dependencies="" dependenciesKind=""/>
+      <Unknown index="629" dependencies="" dependenciesKind=""/>
+      <Unknown index="630" dependencies="" dependenciesKind=""/>
+      <Unknown index="631" dependencies="" dependenciesKind=""/>
+      <Unknown index="632" dependencies="" dependenciesKind=""/>
+      <Unknown index="633" dependencies="" dependenciesKind=""/>
+      <Unknown index="634" dependencies="" dependenciesKind=""/>
+      <Unknown index="635" dependencies="" dependenciesKind=""/>
+      <Unknown index="636" dependencies="" dependenciesKind=""/>
+      <Unknown index="637" dependencies="" dependenciesKind=""/>
+      <Unknown index="638" dependencies="" dependenciesKind=""/>
+      <Unknown index="639" dependencies="" dependenciesKind=""/>
+      <Unknown index="640" dependencies="" dependenciesKind=""/>
+      <Unknown index="641" dependencies="" dependenciesKind=""/>
+      <Unknown index="642" dependencies="" dependenciesKind=""/>
+      <Unknown index="643" dependencies="" dependenciesKind=""/>
+      <Unknown index="644" dependencies="" dependenciesKind=""/>
+      <Unknown index="645" dependencies="" dependenciesKind=""/>
+      <Unknown index="646" dependencies="" dependenciesKind=""/>
+      <Unknown index="647" dependencies="" dependenciesKind=""/>
+      <Unknown index="648" dependencies="" dependenciesKind=""/>
+      <Unknown index="649" dependencies="" dependenciesKind=""/>
+      <Unknown index="650" dependencies="" dependenciesKind=""/>
+      <Unknown index="651" dependencies="" dependenciesKind=""/>
+      <Unknown index="652" dependencies="" dependenciesKind=""/>
+      <Unknown index="653" dependencies="" dependenciesKind=""/>
+      <Unknown index="654" dependencies="" dependenciesKind=""/>
+      <Unknown index="655" dependencies="" dependenciesKind=""/>
+      <Unknown index="656" dependencies="" dependenciesKind=""/>
+      <Unknown index="657" dependencies="" dependenciesKind=""/>
+      <Unknown index="658" dependencies="" dependenciesKind=""/>
+      <Unknown index="659" dependencies="" dependenciesKind=""/>
+      <Unknown index="660" dependencies="" dependenciesKind=""/>
+      <Unknown index="661" dependencies="" dependenciesKind=""/>
+      <Unknown index="662" dependencies="" dependenciesKind=""/>
+      <Unknown index="663" dependencies="" dependenciesKind=""/>
+      <Unknown index="664" dependencies="" dependenciesKind=""/>
+      <Unknown index="665" dependencies="" dependenciesKind=""/>
+      <Unknown index="666" dependencies="" dependenciesKind=""/>
+      <Unknown index="667" dependencies="" dependenciesKind=""/>
+      <Unknown index="668" dependencies="" dependenciesKind=""/>
+      <Unknown index="669" dependencies="" dependenciesKind=""/>
+      <Unknown index="670" dependencies="" dependenciesKind=""/>
+      <Unknown index="671" dependencies="" dependenciesKind=""/>
+      <Unknown index="672" dependencies="" dependenciesKind=""/>
+      <Unknown index="673" dependencies="" dependenciesKind=""/>
+      <Unknown index="674" dependencies="" dependenciesKind=""/>
+      <Unknown index="675" dependencies="" dependenciesKind=""/>
+      <Unknown index="676" dependencies="" dependenciesKind=""/>
+      <Unknown index="677" dependencies="" dependenciesKind=""/>
+      <Unknown index="678" dependencies="" dependenciesKind=""/>
+      <Unknown index="679" dependencies="" dependenciesKind=""/>
+      <Unknown index="680" dependencies="" dependenciesKind=""/>
+      <Unknown index="681" dependencies="" dependenciesKind=""/>
+      <Unknown index="682" dependencies="" dependenciesKind=""/>
+      <Unknown index="683" dependencies="" dependenciesKind=""/>
+      <Unknown index="684" dependencies="" dependenciesKind=""/>
+      <Unknown index="685" dependencies="" dependenciesKind=""/>
+      <Unknown index="686" dependencies="" dependenciesKind=""/>
+      <Unknown index="687" dependencies="" dependenciesKind=""/>
+      <Unknown index="688" dependencies="" dependenciesKind=""/>
+      <Unknown index="689" dependencies="" dependenciesKind=""/>
+      <Unknown index="690" dependencies="" dependenciesKind=""/>
+      <Unknown index="691" dependencies="" dependenciesKind=""/>
+      <Unknown index="692" dependencies="" dependenciesKind=""/>
+      <Unknown index="693" dependencies="" dependenciesKind=""/>
+      <Unknown index="694" dependencies="" dependenciesKind=""/>
+      <Unknown index="695" dependencies="" dependenciesKind=""/>
+      <Unknown index="696" dependencies="" dependenciesKind=""/>
+      <Unknown index="697" dependencies="" dependenciesKind=""/>
+      <Unknown index="698" dependencies="" dependenciesKind=""/>
+      <Unknown index="699" dependencies="" dependenciesKind=""/>
+      <Unknown index="700" dependencies="" dependenciesKind=""/>
+      <Unknown index="701" dependencies="" dependenciesKind=""/>
+      <Unknown index="702" dependencies="" dependenciesKind=""/>
+      <Unknown index="703" dependencies="" dependenciesKind=""/>
+      <Unknown index="704" dependencies="" dependenciesKind=""/>
+      <Unknown index="705" dependencies="" dependenciesKind=""/>
+      <Unknown index="706" dependencies="" dependenciesKind=""/>
+      <Unknown index="707" dependencies="" dependenciesKind=""/>
+      <Unknown index="708" dependencies="" dependenciesKind=""/>
+      <Unknown index="709" dependencies="" dependenciesKind=""/>
+      <Unknown index="710" dependencies="" dependenciesKind=""/>
+      <Unknown index="711" dependencies="" dependenciesKind=""/>
+      <Unknown index="712" dependencies="" dependenciesKind=""/>
+      <Unknown index="713" dependencies="" dependenciesKind=""/>
+      <Unknown index="714" dependencies="" dependenciesKind=""/>
+      <Unknown index="715" dependencies="" dependenciesKind=""/>
+      <Unknown index="716" dependencies="" dependenciesKind=""/>
+      <Unknown index="717" dependencies="" dependenciesKind=""/>
+      <Unknown index="718" dependencies="" dependenciesKind=""/>
+      <Unknown index="719" dependencies="" dependenciesKind=""/>
+      <Unknown index="720" dependencies="" dependenciesKind=""/>
+      <Unknown index="721" dependencies="" dependenciesKind=""/>
+      <Unknown index="722" dependencies="" dependenciesKind=""/>
+      <Unknown index="723" dependencies="" dependenciesKind=""/>
+      <Unknown index="724" dependencies="" dependenciesKind=""/>
+      <Unknown index="725" dependencies="" dependenciesKind=""/>
+      <Unknown index="726" dependencies="" dependenciesKind=""/>
+      <Unknown index="727" dependencies="" dependenciesKind=""/>
+      <Unknown index="728" dependencies="" dependenciesKind=""/>
+      <Unknown index="729" dependencies="" dependenciesKind=""/>
+      <Unknown index="730" dependencies="" dependenciesKind=""/>
+      <Unknown index="731" dependencies="" dependenciesKind=""/>
+      <Unknown index="732" dependencies="" dependenciesKind=""/>
+      <Unknown index="733" dependencies="" dependenciesKind=""/>
+      <Unknown index="734" dependencies="" dependenciesKind=""/>
+      <Unknown index="735" dependencies="" dependenciesKind=""/>
+      <Unknown index="736" dependencies="" dependenciesKind=""/>
+      <Unknown index="737" dependencies="" dependenciesKind=""/>
+      <Unknown index="738" dependencies="" dependenciesKind=""/>
+      <Unknown index="739" dependencies="" dependenciesKind=""/>
+      <Unknown index="740" dependencies="" dependenciesKind=""/>
+      <Unknown index="741" dependencies="" dependenciesKind=""/>
+      <Unknown index="742" dependencies="" dependenciesKind=""/>
+      <Unknown index="743" dependencies="" dependenciesKind=""/>
+      <Unknown index="744" dependencies="" dependenciesKind=""/>
+      <Unknown index="745" dependencies="" dependenciesKind=""/>
+      <Unknown index="746" dependencies="" dependenciesKind=""/>
+      <Unknown index="747" dependencies="" dependenciesKind=""/>
+      <Unknown index="748" dependencies="" dependenciesKind=""/>
+      <Unknown index="749" dependencies="" dependenciesKind=""/>
+      <Unknown index="750" dependencies="" dependenciesKind=""/>
+      <Unknown index="751" dependencies="" dependenciesKind=""/>
+      <Unknown index="752" dependencies="" dependenciesKind=""/>
+      <Unknown index="753" dependencies="" dependenciesKind=""/>
+      <Unknown index="754" dependencies="" dependenciesKind=""/>
+      <Unknown index="755" dependencies="" dependenciesKind=""/>
+      <Unknown index="756" dependencies="" dependenciesKind=""/>
+      <Unknown index="757" dependencies="" dependenciesKind=""/>
+      <Unknown index="758" dependencies="" dependenciesKind=""/>
+      <Unknown index="759" dependencies="" dependenciesKind=""/>
+      <Unknown index="760" dependencies="" dependenciesKind=""/>
+      <Unknown index="761" dependencies="" dependenciesKind=""/>
+      <Unknown index="762" dependencies="" dependenciesKind=""/>
+      <Unknown index="763" dependencies="" dependenciesKind=""/>
+      <Unknown index="764" dependencies="" dependenciesKind=""/>
+      <Unknown index="765" dependencies="" dependenciesKind=""/>
+      <Unknown index="766" dependencies="" dependenciesKind=""/>
+      <Unknown index="767" dependencies="" dependenciesKind=""/>
+      <Unknown index="768" dependencies="" dependenciesKind=""/>
+      <Unknown index="769" dependencies="" dependenciesKind=""/>
+      <Unknown index="770" dependencies="" dependenciesKind=""/>
+      <Unknown index="771" dependencies="" dependenciesKind=""/>
+      <Unknown index="772" dependencies="" dependenciesKind=""/>
+      <Unknown index="773" dependencies="" dependenciesKind=""/>
+      <Unknown index="774" dependencies="" dependenciesKind=""/>
+      <Unknown index="775" dependencies="" dependenciesKind=""/>
+      <Unknown index="776" dependencies="" dependenciesKind=""/>
+      <Unknown index="777" dependencies="" dependenciesKind=""/>
+      <Unknown index="778" dependencies="" dependenciesKind=""/>
+      <Unknown index="779" dependencies="" dependenciesKind=""/>
+      <Unknown index="780" dependencies="" dependenciesKind=""/>
+      <Unknown index="781" dependencies="" dependenciesKind=""/>
+      <Unknown index="782" dependencies="" dependenciesKind=""/>
+      <Unknown index="783" dependencies="" dependenciesKind=""/>
+      <Unknown index="784" dependencies="" dependenciesKind=""/>
+      <Unknown index="785" dependencies="" dependenciesKind=""/>
+      <Unknown index="786" dependencies="" dependenciesKind=""/>
+      <Unknown index="787" dependencies="" dependenciesKind=""/>
+      <Unknown index="788" dependencies="" dependenciesKind=""/>
+      <Unknown index="789" dependencies="" dependenciesKind=""/>
+      <Unknown index="790" dependencies="" dependenciesKind=""/>
+      <Unknown index="791" dependencies="" dependenciesKind=""/>
+      <Unknown index="792" dependencies="" dependenciesKind=""/>
+      <Unknown index="793" dependencies="" dependenciesKind=""/>
+      <Unknown index="794" dependencies="" dependenciesKind=""/>
+      <Unknown index="795" dependencies="" dependenciesKind=""/>
+      <Unknown index="796" dependencies="" dependenciesKind=""/>
+      <Unknown index="797" dependencies="" dependenciesKind=""/>
+      <Unknown index="798" dependencies="" dependenciesKind=""/>
+      <Unknown index="799" dependencies="" dependenciesKind=""/>
+      <Unknown index="800" dependencies="" dependenciesKind=""/>
+      <Unknown index="801" dependencies="" dependenciesKind=""/>
+      <Unknown index="802" dependencies="" dependenciesKind=""/>
+      <Unknown index="803" dependencies="" dependenciesKind=""/>
+      <Unknown index="804" dependencies="" dependenciesKind=""/>
+      <Unknown index="805" dependencies="" dependenciesKind=""/>
+      <Unknown index="806" dependencies="" dependenciesKind=""/>
+      <Unknown index="807" dependencies="" dependenciesKind=""/>
+      <Unknown index="808" dependencies="" dependenciesKind=""/>
+      <Unknown index="809" dependencies="" dependenciesKind=""/>
+      <Unknown index="810" dependencies="" dependenciesKind=""/>
+      <Unknown index="811" dependencies="" dependenciesKind=""/>
+      <Unknown index="812" dependencies="" dependenciesKind=""/>
+      <Unknown index="813" dependencies="" dependenciesKind=""/>
+      <Unknown index="814" dependencies="" dependenciesKind=""/>
+      <Unknown index="815" dependencies="" dependenciesKind=""/>
+      <Unknown index="816" dependencies="" dependenciesKind=""/>
+      <Unknown index="817" dependencies="" dependenciesKind=""/>
+      <Unknown index="818" dependencies="" dependenciesKind=""/>
+      <Unknown index="819" dependencies="" dependenciesKind=""/>
+      <Unknown index="820" dependencies="" dependenciesKind=""/>
+      <Unknown index="821" dependencies="" dependenciesKind=""/>
+      <Unknown index="822" dependencies="" dependenciesKind=""/>
+      <Unknown index="823" dependencies="" dependenciesKind=""/>
+      <Unknown index="824" dependencies="" dependenciesKind=""/>
+      <Unknown index="825" dependencies="" dependenciesKind=""/>
+      <Unknown index="826" dependencies="" dependenciesKind=""/>
+      <Unknown index="827" dependencies="" dependenciesKind=""/>
+      <Unknown index="828" dependencies="" dependenciesKind=""/>
+      <Unknown index="829" dependencies="" dependenciesKind=""/>
+      <Unknown index="830" dependencies="" dependenciesKind=""/>
+      <Unknown index="831" dependencies="" dependenciesKind=""/>
+      <Unknown index="832" dependencies="" dependenciesKind=""/>
+      <Unknown index="833" dependencies="" dependenciesKind=""/>
+      <Unknown index="834" dependencies="" dependenciesKind=""/>
+      <Unknown index="835" dependencies="" dependenciesKind=""/>
+      <Unknown index="836" dependencies="" dependenciesKind=""/>
+      <Unknown index="837" dependencies="" dependenciesKind=""/>
+      <Unknown index="838" dependencies="" dependenciesKind=""/>
+      <Unknown index="839" dependencies="" dependenciesKind=""/>
+      <Unknown index="840" dependencies="" dependenciesKind=""/>
+      <Unknown index="841" dependencies="" dependenciesKind=""/>
+      <Unknown index="842" dependencies="" dependenciesKind=""/>
+      <Unknown index="843" dependencies="" dependenciesKind=""/>
+      <Unknown index="844" dependencies="" dependenciesKind=""/>
+      <Unknown index="845" dependencies="" dependenciesKind=""/>
+      <Unknown index="846" dependencies="" dependenciesKind=""/>
+      <Unknown index="847" dependencies="" dependenciesKind=""/>
+      <Unknown index="848" dependencies="" dependenciesKind=""/>
+      <Unknown index="849" dependencies="" dependenciesKind=""/>
+      <Unknown index="850" dependencies="" dependenciesKind=""/>
+      <Unknown index="851" dependencies="" dependenciesKind=""/>
+      <Unknown index="852" dependencies="" dependenciesKind=""/>
+      <Unknown index="853" dependencies="" dependenciesKind=""/>
+      <Unknown index="854" dependencies="" dependenciesKind=""/>
+      <Unknown index="855" dependencies="" dependenciesKind=""/>
+      <Unknown index="856" dependencies="" dependenciesKind=""/>
+      <Unknown index="857" dependencies="" dependenciesKind=""/>
+      <Unknown index="858" dependencies="" dependenciesKind=""/>
+      <Unknown index="859" dependencies="" dependenciesKind=""/>
+      <Unknown index="860" dependencies="" dependenciesKind=""/>
+      <Unknown index="861" dependencies="" dependenciesKind=""/>
+      <Unknown index="862" dependencies="" dependenciesKind=""/>
+      <Unknown index="863" dependencies="" dependenciesKind=""/>
+      <Unknown index="864" dependencies="" dependenciesKind=""/>
+      <Unknown index="865" dependencies="" dependenciesKind=""/>
+      <Unknown index="866" dependencies="" dependenciesKind=""/>
+      <Unknown index="867" dependencies="" dependenciesKind=""/>
+      <Unknown index="868" dependencies="" dependenciesKind=""/>
+      <Unknown index="869" dependencies="" dependenciesKind=""/>
+      <Unknown index="870" dependencies="" dependenciesKind=""/>
+      <Unknown index="871" dependencies="" dependenciesKind=""/>
+      <Unknown index="872" dependencies="" dependenciesKind=""/>
+      <Unknown index="873" dependencies="" dependenciesKind=""/>
+      <Unknown index="874" dependencies="" dependenciesKind=""/>
+      <Unknown index="875" dependencies="" dependenciesKind=""/>
+      <Unknown index="876" dependencies="" dependenciesKind=""/>
+      <Unknown index="877" dependencies="" dependenciesKind=""/>
+      <Unknown index="878" dependencies="" dependenciesKind=""/>
+      <Unknown index="879" dependencies="" dependenciesKind=""/>
+      <Unknown index="880" dependencies="" dependenciesKind=""/>
+      <Unknown index="881" dependencies="" dependenciesKind=""/>
+      <Unknown index="882" dependencies="" dependenciesKind=""/>
+      <Unknown index="883" dependencies="" dependenciesKind=""/>
+      <Unknown index="884" dependencies="" dependenciesKind=""/>
+      <Unknown index="885" dependencies="" dependenciesKind=""/>
+      <Unknown index="886" dependencies="" dependenciesKind=""/>
+      <Unknown index="887" dependencies="" dependenciesKind=""/>
+      <Unknown index="888" dependencies="" dependenciesKind=""/>
+      <Unknown index="889" dependencies="" dependenciesKind=""/>
+      <Unknown index="890" dependencies="" dependenciesKind=""/>
+      <Unknown index="891" dependencies="" dependenciesKind=""/>
+      <Unknown index="892" dependencies="" dependenciesKind=""/>
+      <Unknown index="893" dependencies="" dependenciesKind=""/>
+      <Unknown index="894" dependencies="" dependenciesKind=""/>
+      <Unknown index="895" dependencies="" dependenciesKind=""/>
+      <Unknown index="896" dependencies="" dependenciesKind=""/>
+      <Unknown index="897" dependencies="" dependenciesKind=""/>
+      <Unknown index="898" dependencies="" dependenciesKind=""/>
+      <Unknown index="899" dependencies="" dependenciesKind=""/>
+      <Unknown index="900" dependencies="" dependenciesKind=""/>
+      <Unknown index="901" dependencies="" dependenciesKind=""/>
+      <Unknown index="902" dependencies="" dependenciesKind=""/>
+      <Unknown index="903" dependencies="" dependenciesKind=""/>
+      <Unknown index="904" dependencies="" dependenciesKind=""/>
+      <Unknown index="905" dependencies="" dependenciesKind=""/>
+      <Unknown index="906" dependencies="" dependenciesKind=""/>
+      <Unknown index="907" dependencies="" dependenciesKind=""/>
+      <Unknown index="908" dependencies="" dependenciesKind=""/>
+      <Unknown index="909" dependencies="" dependenciesKind=""/>
+      <Unknown index="910" dependencies="" dependenciesKind=""/>
+      <Unknown index="911" dependencies="" dependenciesKind=""/>
+      <Unknown index="912" dependencies="" dependenciesKind=""/>
+      <Unknown index="913" dependencies="" dependenciesKind=""/>
+      <Unknown index="914" dependencies="" dependenciesKind=""/>
+      <Unknown index="915" dependencies="" dependenciesKind=""/>
+      <Unknown index="916" dependencies="" dependenciesKind=""/>
+      <Unknown index="917" dependencies="" dependenciesKind=""/>
+      <Unknown index="918" dependencies="" dependenciesKind=""/>
+      <Unknown index="919" dependencies="" dependenciesKind=""/>
+      <Unknown index="920" dependencies="" dependenciesKind=""/>
+      <Unknown index="921" dependencies="" dependenciesKind=""/>
+      <Unknown index="922" dependencies="" dependenciesKind=""/>
+      <Unknown index="923" dependencies="" dependenciesKind=""/>
+      <Unknown index="924" dependencies="" dependenciesKind=""/>
+      <Unknown index="925" dependencies="" dependenciesKind=""/>
+      <Unknown index="926" dependencies="" dependenciesKind=""/>
+      <Unknown index="927" dependencies="" dependenciesKind=""/>
+      <Unknown index="928" dependencies="" dependenciesKind=""/>
+      <Unknown index="929" dependencies="" dependenciesKind=""/>
+      <Unknown index="930" dependencies="" dependenciesKind=""/>
+      <Unknown index="931" dependencies="" dependenciesKind=""/>
+      <Unknown index="932" dependencies="" dependenciesKind=""/>
+      <Unknown index="933" dependencies="" dependenciesKind=""/>
+      <Unknown index="934" dependencies="" dependenciesKind=""/>
+      <Unknown index="935" dependencies="" dependenciesKind=""/>
+      <Unknown index="936" dependencies="" dependenciesKind=""/>
+      <Unknown index="937" dependencies="" dependenciesKind=""/>
+      <Unknown index="938" dependencies="" dependenciesKind=""/>
+      <Unknown index="939" dependencies="" dependenciesKind=""/>
+      <Unknown index="940" dependencies="" dependenciesKind=""/>
+      <Unknown index="941" dependencies="" dependenciesKind=""/>
+      <Unknown index="942" dependencies="" dependenciesKind=""/>
+      <Unknown index="943" dependencies="" dependenciesKind=""/>
+      <Unknown index="944" dependencies="" dependenciesKind=""/>
+      <Unknown index="945" dependencies="" dependenciesKind=""/>
+      <Unknown index="946" dependencies="" dependenciesKind=""/>
+      <Unknown index="947" dependencies="" dependenciesKind=""/>
+      <Unknown index="948" dependencies="" dependenciesKind=""/>
+      <Unknown index="949" dependencies="" dependenciesKind=""/>
+      <Unknown index="950" dependencies="" dependenciesKind=""/>
+      <Unknown index="951" dependencies="" dependenciesKind=""/>
+      <Unknown index="952" dependencies="" dependenciesKind=""/>
+      <Unknown index="953" dependencies="" dependenciesKind=""/>
+      <Unknown index="954" dependencies="" dependenciesKind=""/>
+      <Unknown index="955" dependencies="" dependenciesKind=""/>
+      <Unknown index="956" dependencies="" dependenciesKind=""/>
+      <Unknown index="957" dependencies="" dependenciesKind=""/>
+      <Unknown index="958" dependencies="" dependenciesKind=""/>
+      <Unknown index="959" dependencies="" dependenciesKind=""/>
+      <Unknown index="960" dependencies="" dependenciesKind=""/>
+      <Unknown index="961" dependencies="" dependenciesKind=""/>
+      <Unknown index="962" dependencies="" dependenciesKind=""/>
+      <Unknown index="963" dependencies="" dependenciesKind=""/>
+      <Unknown index="964" dependencies="" dependenciesKind=""/>
+      <Unknown index="965" dependencies="" dependenciesKind=""/>
+      <Unknown index="966" dependencies="" dependenciesKind=""/>
+      <Unknown index="967" dependencies="" dependenciesKind=""/>
+      <Unknown index="968" dependencies="" dependenciesKind=""/>
+      <Unknown index="969" dependencies="" dependenciesKind=""/>
+      <Unknown index="970" dependencies="" dependenciesKind=""/>
+      <Unknown index="971" dependencies="" dependenciesKind=""/>
+      <Unknown index="972" dependencies="" dependenciesKind=""/>
+      <Unknown index="973" dependencies="" dependenciesKind=""/>
+      <Unknown index="974" dependencies="" dependenciesKind=""/>
+      <Unknown index="975" dependencies="" dependenciesKind=""/>
+      <Unknown index="976" dependencies="" dependenciesKind=""/>
+      <Unknown index="977" dependencies="" dependenciesKind=""/>
+      <Unknown index="978" dependencies="" dependenciesKind=""/>
+      <Unknown index="979" dependencies="" dependenciesKind=""/>
+      <Unknown index="980" dependencies="" dependenciesKind=""/>
+      <Unknown index="981" dependencies="" dependenciesKind=""/>
+      <Unknown index="982" dependencies="" dependenciesKind=""/>
+      <Unknown index="983" dependencies="" dependenciesKind=""/>
+      <Unknown index="984" dependencies="" dependenciesKind=""/>
+      <Unknown index="985" dependencies="" dependenciesKind=""/>
+      <Unknown index="986" dependencies="" dependenciesKind=""/>
+      <Unknown index="987" dependencies="" dependenciesKind=""/>
+      <Unknown index="988" dependencies="" dependenciesKind=""/>
+      <Unknown index="989" dependencies="" dependenciesKind=""/>
+      <Unknown index="990" dependencies="" dependenciesKind=""/>
+      <Unknown index="991" dependencies="" dependenciesKind=""/>
+      <Unknown index="992" dependencies="" dependenciesKind=""/>
+      <Unknown index="993" dependencies="" dependenciesKind=""/>
+      <Unknown index="994" dependencies="" dependenciesKind=""/>
+      <Unknown index="995" dependencies="" dependenciesKind=""/>
+      <Unknown index="996" dependencies="" dependenciesKind=""/>
+      <Unknown index="997" dependencies="" dependenciesKind=""/>
+      <Unknown index="998" dependencies="" dependenciesKind=""/>
+      <Unknown index="999" dependencies="" dependenciesKind=""/>
+      <Unknown index="1000" dependencies="" dependenciesKind=""/>
+      <Unknown index="1001" dependencies="" dependenciesKind=""/>
+      <Unknown index="1002" dependencies="" dependenciesKind=""/>
+      <Unknown index="1003" dependencies="" dependenciesKind=""/>
+      <Unknown index="1004" dependencies="" dependenciesKind=""/>
+      <Unknown index="1005" dependencies="" dependenciesKind=""/>
+      <Unknown index="1006" dependencies="" dependenciesKind=""/>
+      <Unknown index="1007" dependencies="" dependenciesKind=""/>
+      <Unknown index="1008" dependencies="" dependenciesKind=""/>
+      <Unknown index="1009" dependencies="" dependenciesKind=""/>
+      <Unknown index="1010" dependencies="" dependenciesKind=""/>
+      <Unknown index="1011" dependencies="" dependenciesKind=""/>
+      <Unknown index="1012" dependencies="" dependenciesKind=""/>
+      <Unknown index="1013" dependencies="" dependenciesKind=""/>
+      <Unknown index="1014" dependencies="" dependenciesKind=""/>
+      <Unknown index="1015" dependencies="" dependenciesKind=""/>
+      <Unknown index="1016" dependencies="" dependenciesKind=""/>
+      <Unknown index="1017" dependencies="" dependenciesKind=""/>
+      <Unknown index="1018" dependencies="" dependenciesKind=""/>
+      <Unknown index="1019" dependencies="" dependenciesKind=""/>
+      <Unknown index="1020" dependencies="" dependenciesKind=""/>
+      <Unknown index="1021" dependencies="" dependenciesKind=""/>
+      <Unknown index="1022" dependencies="" dependenciesKind=""/>
+      <Unknown index="1023" dependencies="" dependenciesKind=""/>
+      <Unknown index="1024" dependencies="" dependenciesKind=""/>
+      <Unknown index="1025" dependencies="" dependenciesKind=""/>
+      <Unknown index="1026" dependencies="" dependenciesKind=""/>
+      <Unknown index="1027" dependencies="" dependenciesKind=""/>
+      <Unknown index="1028" dependencies="" dependenciesKind=""/>
+      <Unknown index="1029" dependencies="" dependenciesKind=""/>
+      <Unknown index="1030" dependencies="" dependenciesKind=""/>
+      <Unknown index="1031" dependencies="" dependenciesKind=""/>
+      <Unknown index="1032" dependencies="" dependenciesKind=""/>
+      <Unknown index="1033" dependencies="" dependenciesKind=""/>
+      <Unknown index="1034" dependencies="" dependenciesKind=""/>
+      <Unknown index="1035" dependencies="" dependenciesKind=""/>
+      <Unknown index="1036" dependencies="" dependenciesKind=""/>
+      <Unknown index="1037" dependencies="" dependenciesKind=""/>
+      <Unknown index="1038" dependencies="" dependenciesKind=""/>
+      <Unknown index="1039" dependencies="" dependenciesKind=""/>
+      <Unknown index="1040" dependencies="" dependenciesKind=""/>
+      <Unknown index="1041" dependencies="" dependenciesKind=""/>
+      <Unknown index="1042" dependencies="" dependenciesKind=""/>
+      <Unknown index="1043" dependencies="" dependenciesKind=""/>
+      <Unknown index="1044" dependencies="" dependenciesKind=""/>
+      <Unknown index="1045" dependencies="" dependenciesKind=""/>
+      <Unknown index="1046" dependencies="" dependenciesKind=""/>
+      <Unknown index="1047" dependencies="" dependenciesKind=""/>
+      <Unknown index="1048" dependencies="" dependenciesKind=""/>
+      <Unknown index="1049" dependencies="" dependenciesKind=""/>
+      <Unknown index="1050" dependencies="" dependenciesKind=""/>
+      <Unknown index="1051" dependencies="" dependenciesKind=""/>
+      <Unknown index="1052" dependencies="" dependenciesKind=""/>
+      <Unknown index="1053" dependencies="" dependenciesKind=""/>
+      <Unknown index="1054" dependencies="" dependenciesKind=""/>
+      <Unknown index="1055" dependencies="" dependenciesKind=""/>
+      <Unknown index="1056" dependencies="" dependenciesKind=""/>
+      <Unknown index="1057" dependencies="" dependenciesKind=""/>
+      <Unknown index="1058" dependencies="" dependenciesKind=""/>
+      <Unknown index="1059" dependencies="" dependenciesKind=""/>
+      <Unknown index="1060" dependencies="" dependenciesKind=""/>
+      <Unknown index="1061" dependencies="" dependenciesKind=""/>
+      <Unknown index="1062" dependencies="" dependenciesKind=""/>
+      <Unknown index="1063" dependencies="" dependenciesKind=""/>
+      <Unknown index="1064" dependencies="" dependenciesKind=""/>
+      <Unknown index="1065" dependencies="" dependenciesKind=""/>
+      <Unknown index="1066" dependencies="" dependenciesKind=""/>
+      <Unknown index="1067" dependencies="" dependenciesKind=""/>
+      <Unknown index="1068" dependencies="" dependenciesKind=""/>
+      <Unknown index="1069" dependencies="" dependenciesKind=""/>
+      <Unknown index="1070" dependencies="" dependenciesKind=""/>
+      <Unknown index="1071" dependencies="" dependenciesKind=""/>
+      <Unknown index="1072" dependencies="" dependenciesKind=""/>
+      <Unknown index="1073" dependencies="" dependenciesKind=""/>
+      <Unknown index="1074" dependencies="" dependenciesKind=""/>
+      <Unknown index="1075" dependencies="" dependenciesKind=""/>
+      <Unknown index="1076" dependencies="" dependenciesKind=""/>
+      <Unknown index="1077" dependencies="" dependenciesKind=""/>
+      <Unknown index="1078" dependencies="" dependenciesKind=""/>
+      <Unknown index="1079" dependencies="" dependenciesKind=""/>
+      <Unknown index="1080" dependencies="" dependenciesKind=""/>
+      <Unknown index="1081" dependencies="" dependenciesKind=""/>
+      <Unknown index="1082" dependencies="" dependenciesKind=""/>
+      <Unknown index="1083" dependencies="" dependenciesKind=""/>
+      <Unknown index="1084" dependencies="" dependenciesKind=""/>
+      <Unknown index="1085" dependencies="" dependenciesKind=""/>
+      <Unknown index="1086" dependencies="" dependenciesKind=""/>
+      <Unknown index="1087" dependencies="" dependenciesKind=""/>
+      <Unknown index="1088" dependencies="" dependenciesKind=""/>
+      <Unknown index="1089" dependencies="" dependenciesKind=""/>
+      <Unknown index="1090" dependencies="" dependenciesKind=""/>
+      <Unknown index="1091" dependencies="" dependenciesKind=""/>
+      <Unknown index="1092" dependencies="" dependenciesKind=""/>
+      <Unknown index="1093" dependencies="" dependenciesKind=""/>
+      <Unknown index="1094" dependencies="" dependenciesKind=""/>
+      <Unknown index="1095" dependencies="" dependenciesKind=""/>
+      <Unknown index="1096" dependencies="" dependenciesKind=""/>
+      <Unknown index="1097" dependencies="" dependenciesKind=""/>
+      <Unknown index="1098" dependencies="" dependenciesKind=""/>
+      <Unknown index="1099" dependencies="" dependenciesKind=""/>
+      <Unknown index="1100" dependencies="" dependenciesKind=""/>
+      <Unknown index="1101" dependencies="" dependenciesKind=""/>
+      <Unknown index="1102" dependencies="" dependenciesKind=""/>
+      <Unknown index="1103" dependencies="" dependenciesKind=""/>
+      <Unknown index="1104" dependencies="" dependenciesKind=""/>
+      <Unknown index="1105" dependencies="" dependenciesKind=""/>
+      <Unknown index="1106" dependencies="" dependenciesKind=""/>
+      <Unknown index="1107" dependencies="" dependenciesKind=""/>
+      <Unknown index="1108" dependencies="" dependenciesKind=""/>
+      <Unknown index="1109" dependencies="" dependenciesKind=""/>
+      <Unknown index="1110" dependencies="" dependenciesKind=""/>
+      <Unknown index="1111" dependencies="" dependenciesKind=""/>
+      <Unknown index="1112" dependencies="" dependenciesKind=""/>
+      <Unknown index="1113" dependencies="" dependenciesKind=""/>
+      <Unknown index="1114" dependencies="" dependenciesKind=""/>
+      <Unknown index="1115" dependencies="" dependenciesKind=""/>
+      <Unknown index="1116" dependencies="" dependenciesKind=""/>
+      <Unknown index="1117" dependencies="" dependenciesKind=""/>
+      <Unknown index="1118" dependencies="" dependenciesKind=""/>
+      <Unknown index="1119" dependencies="" dependenciesKind=""/>
+      <Unknown index="1120" dependencies="" dependenciesKind=""/>
+      <Unknown index="1121" dependencies="" dependenciesKind=""/>
+      <Unknown index="1122" dependencies="" dependenciesKind=""/>
+      <Unknown index="1123" dependencies="" dependenciesKind=""/>
+      <Unknown index="1124" dependencies="" dependenciesKind=""/>
+      <Unknown index="1125" dependencies="" dependenciesKind=""/>
+      <Unknown index="1126" dependencies="" dependenciesKind=""/>
+      <Unknown index="1127" dependencies="" dependenciesKind=""/>
+      <Unknown index="1128" dependencies="" dependenciesKind=""/>
+      <Unknown index="1129" dependencies="" dependenciesKind=""/>
+      <Unknown index="1130" dependencies="" dependenciesKind=""/>
+      <Unknown index="1131" dependencies="" dependenciesKind=""/>
+      <Unknown index="1132" dependencies="" dependenciesKind=""/>
+      <Unknown index="1133" dependencies="" dependenciesKind=""/>
+      <Unknown index="1134" dependencies="" dependenciesKind=""/>
+      <Unknown index="1135" dependencies="" dependenciesKind=""/>
+      <Unknown index="1136" dependencies="" dependenciesKind=""/>
+      <Unknown index="1137" dependencies="" dependenciesKind=""/>
+      <Unknown index="1138" dependencies="" dependenciesKind=""/>
+      <Unknown index="1139" dependencies="" dependenciesKind=""/>
+      <Unknown index="1140" dependencies="" dependenciesKind=""/>
+      <Unknown index="1141" dependencies="" dependenciesKind=""/>
+      <Unknown index="1142" dependencies="" dependenciesKind=""/>
+      <Unknown index="1143" dependencies="" dependenciesKind=""/>
+      <Unknown index="1144" dependencies="" dependenciesKind=""/>
+      <Unknown index="1145" dependencies="" dependenciesKind=""/>
+      <Unknown index="1146" dependencies="" dependenciesKind=""/>
+      <Unknown index="1147" dependencies="" dependenciesKind=""/>
+      <Unknown index="1148" dependencies="" dependenciesKind=""/>
+      <Unknown index="1149" dependencies="" dependenciesKind=""/>
+      <Unknown index="1150" dependencies="" dependenciesKind=""/>
+      <Unknown index="1151" dependencies="" dependenciesKind=""/>
+      <Unknown index="1152" dependencies="" dependenciesKind=""/>
+      <Unknown index="1153" dependencies="" dependenciesKind=""/>
+      <Unknown index="1154" dependencies="" dependenciesKind=""/>
+      <Unknown index="1155" dependencies="" dependenciesKind=""/>
+      <Unknown index="1156" dependencies="" dependenciesKind=""/>
+      <Unknown index="1157" dependencies="" dependenciesKind=""/>
+      <Unknown index="1158" dependencies="" dependenciesKind=""/>
+      <Unknown index="1159" dependencies="" dependenciesKind=""/>
+      <Unknown index="1160" dependencies="" dependenciesKind=""/>
+      <Unknown index="1161" dependencies="" dependenciesKind=""/>
+      <Unknown index="1162" dependencies="" dependenciesKind=""/>
+      <Unknown index="1163" dependencies="" dependenciesKind=""/>
+      <Unknown index="1164" dependencies="" dependenciesKind=""/>
+      <Unknown index="1165" dependencies="" dependenciesKind=""/>
+      <Unknown index="1166" dependencies="" dependenciesKind=""/>
+      <Unknown index="1167" dependencies="" dependenciesKind=""/>
+      <Unknown index="1168" dependencies="" dependenciesKind=""/>
+      <Unknown index="1169" dependencies="" dependenciesKind=""/>
+      <Unknown index="1170" dependencies="" dependenciesKind=""/>
+      <Unknown index="1171" dependencies="" dependenciesKind=""/>
+      <Unknown index="1172" dependencies="" dependenciesKind=""/>
+      <Unknown index="1173" dependencies="" dependenciesKind=""/>
+      <Unknown index="1174" dependencies="" dependenciesKind=""/>
+      <Unknown index="1175" dependencies="" dependenciesKind=""/>
+      <Unknown index="1176" dependencies="" dependenciesKind=""/>
+      <Unknown index="1177" dependencies="" dependenciesKind=""/>
+      <Unknown index="1178" dependencies="" dependenciesKind=""/>
+      <Unknown index="1179" dependencies="" dependenciesKind=""/>
+      <Unknown index="1180" dependencies="" dependenciesKind=""/>
+      <Unknown index="1181" dependencies="" dependenciesKind=""/>
+      <Unknown index="1182" dependencies="" dependenciesKind=""/>
+      <Unknown index="1183" dependencies="" dependenciesKind=""/>
+      <Unknown index="1184" dependencies="" dependenciesKind=""/>
+      <Unknown index="1185" dependencies="" dependenciesKind=""/>
+      <Unknown index="1186" dependencies="" dependenciesKind=""/>
+      <Unknown index="1187" dependencies="" dependenciesKind=""/>
+      <Unknown index="1188" dependencies="" dependenciesKind=""/>
+      <Unknown index="1189" dependencies="" dependenciesKind=""/>
+      <Unknown index="1190" dependencies="" dependenciesKind=""/>
+      <Unknown index="1191" dependencies="" dependenciesKind=""/>
+      <Unknown index="1192" dependencies="" dependenciesKind=""/>
+      <Unknown index="1193" dependencies="" dependenciesKind=""/>
+      <Unknown index="1194" dependencies="" dependenciesKind=""/>
+      <Unknown index="1195" dependencies="" dependenciesKind=""/>
+      <Unknown index="1196" dependencies="" dependenciesKind=""/>
+      <Unknown index="1197" dependencies="" dependenciesKind=""/>
+      <Unknown index="1198" dependencies="" dependenciesKind=""/>
+      <Unknown index="1199" dependencies="" dependenciesKind=""/>
+      <Unknown index="1200" dependencies="" dependenciesKind=""/>
+      <Unknown index="1201" dependencies="" dependenciesKind=""/>
+      <Unknown index="1202" dependencies="" dependenciesKind=""/>
+      <Unknown index="1203" dependencies="" dependenciesKind=""/>
+      <Unknown index="1204" dependencies="" dependenciesKind=""/>
+      <Unknown index="1205" dependencies="" dependenciesKind=""/>
+      <Unknown index="1206" dependencies="" dependenciesKind=""/>
+      <Unknown index="1207" dependencies="" dependenciesKind=""/>
+      <Unknown index="1208" dependencies="" dependenciesKind=""/>
+      <Unknown index="1209" dependencies="" dependenciesKind=""/>
+      <Unknown index="1210" dependencies="" dependenciesKind=""/>
+      <Unknown index="1211" dependencies="" dependenciesKind=""/>
+      <Unknown index="1212" dependencies="" dependenciesKind=""/>
+      <Unknown index="1213" dependencies="" dependenciesKind=""/>
+      <Unknown index="1214" dependencies="" dependenciesKind=""/>
+      <Unknown index="1215" dependencies="" dependenciesKind=""/>
+      <Unknown index="1216" dependencies="" dependenciesKind=""/>
+      <Unknown index="1217" dependencies="" dependenciesKind=""/>
+      <Unknown index="1218" dependencies="" dependenciesKind=""/>
+      <Unknown index="1219" dependencies="" dependenciesKind=""/>
+      <Unknown index="1220" dependencies="" dependenciesKind=""/>
+      <Unknown index="1221" dependencies="" dependenciesKind=""/>
+      <Unknown index="1222" dependencies="" dependenciesKind=""/>
+      <Unknown index="1223" dependencies="" dependenciesKind=""/>
+      <Unknown index="1224" dependencies="" dependenciesKind=""/>
+      <Unknown index="1225" dependencies="" dependenciesKind=""/>
+      <Unknown index="1226" dependencies="" dependenciesKind=""/>
+      <Unknown index="1227" dependencies="" dependenciesKind=""/>
+      <Unknown index="1228" dependencies="" dependenciesKind=""/>
+      <Unknown index="1229" dependencies="" dependenciesKind=""/>
+      <Unknown index="1230" dependencies="" dependenciesKind=""/>
+      <Unknown index="1231" dependencies="" dependenciesKind=""/>
+      <Unknown index="1232" dependencies="" dependenciesKind=""/>
+      <Unknown index="1233" dependencies="" dependenciesKind=""/>
+      <Unknown index="1234" dependencies="" dependenciesKind=""/>
+      <Unknown index="1235" dependencies="" dependenciesKind=""/>
+      <Unknown index="1236" dependencies="" dependenciesKind=""/>
+      <Unknown index="1237" dependencies="" dependenciesKind=""/>
+      <Unknown index="1238" dependencies="" dependenciesKind=""/>
+      <Unknown index="1239" dependencies="" dependenciesKind=""/>
+      <Unknown index="1240" dependencies="" dependenciesKind=""/>
+      <Unknown index="1241" dependencies="" dependenciesKind=""/>
+      <Unknown index="1242" dependencies="" dependenciesKind=""/>
+      <Unknown index="1243" dependencies="" dependenciesKind=""/>
+      <Unknown index="1244" dependencies="" dependenciesKind=""/>
+      <Unknown index="1245" dependencies="" dependenciesKind=""/>
+      <Unknown index="1246" dependencies="" dependenciesKind=""/>
+      <Unknown index="1247" dependencies="" dependenciesKind=""/>
+      <Unknown index="1248" dependencies="" dependenciesKind=""/>
+      <Unknown index="1249" dependencies="" dependenciesKind=""/>
+      <Unknown index="1250" dependencies="" dependenciesKind=""/>
+      <Unknown index="1251" dependencies="" dependenciesKind=""/>
+      <Unknown index="1252" dependencies="" dependenciesKind=""/>
+      <Unknown index="1253" dependencies="" dependenciesKind=""/>
+      <Unknown index="1254" dependencies="" dependenciesKind=""/>
+      <Unknown index="1255" dependencies="" dependenciesKind=""/>
+      <Unknown index="1256" dependencies="" dependenciesKind=""/>
+      <Unknown index="1257" dependencies="" dependenciesKind=""/>
+      <Unknown index="1258" dependencies="" dependenciesKind=""/>
+      <Unknown index="1259" dependencies="" dependenciesKind=""/>
+      <Unknown index="1260" dependencies="" dependenciesKind=""/>
+      <Unknown index="1261" dependencies="" dependenciesKind=""/>
+      <Unknown index="1262" dependencies="" dependenciesKind=""/>
+      <Unknown index="1263" dependencies="" dependenciesKind=""/>
+      <Unknown index="1264" dependencies="" dependenciesKind=""/>
+      <Unknown index="1265" dependencies="" dependenciesKind=""/>
+      <Unknown index="1266" dependencies="" dependenciesKind=""/>
+      <Unknown index="1267" dependencies="" dependenciesKind=""/>
+      <Unknown index="1268" dependencies="" dependenciesKind=""/>
+      <Unknown index="1269" dependencies="" dependenciesKind=""/>
+      <Unknown index="1270" dependencies="" dependenciesKind=""/>
+      <Unknown index="1271" dependencies="" dependenciesKind=""/>
+      <Unknown index="1272" dependencies="" dependenciesKind=""/>
+      <Unknown index="1273" dependencies="" dependenciesKind=""/>
+      <Unknown index="1274" dependencies="" dependenciesKind=""/>
+      <Unknown index="1275" dependencies="" dependenciesKind=""/>
+      <Unknown index="1276" dependencies="" dependenciesKind=""/>
+      <Unknown index="1277" dependencies="" dependenciesKind=""/>
+      <Unknown index="1278" dependencies="" dependenciesKind=""/>
+      <Unknown index="1279" dependencies="" dependenciesKind=""/>
+      <Unknown index="1280" dependencies="" dependenciesKind=""/>
+      <Unknown index="1281" dependencies="" dependenciesKind=""/>
+      <Unknown index="1282" dependencies="" dependenciesKind=""/>
+      <Unknown index="1283" dependencies="" dependenciesKind=""/>
+      <Unknown index="1284" dependencies="" dependenciesKind=""/>
+      <Unknown index="1285" dependencies="" dependenciesKind=""/>
+      <Unknown index="1286" dependencies="" dependenciesKind=""/>
+      <Unknown index="1287" dependencies="" dependenciesKind=""/>
+      <Unknown index="1288" dependencies="" dependenciesKind=""/>
+      <Unknown index="1289" dependencies="" dependenciesKind=""/>
+      <Unknown index="1290" dependencies="" dependenciesKind=""/>
+      <Unknown index="1291" dependencies="" dependenciesKind=""/>
+      <Unknown index="1292" dependencies="" dependenciesKind=""/>
+      <Unknown index="1293" dependencies="" dependenciesKind=""/>
+      <Unknown index="1294" dependencies="" dependenciesKind=""/>
+      <Unknown index="1295" dependencies="" dependenciesKind=""/>
+      <Unknown index="1296" dependencies="" dependenciesKind=""/>
+      <Unknown index="1297" dependencies="" dependenciesKind=""/>
+      <Unknown index="1298" dependencies="" dependenciesKind=""/>
+      <Unknown index="1299" dependencies="" dependenciesKind=""/>
+      <Unknown index="1300" dependencies="" dependenciesKind=""/>
+      <Unknown index="1301" dependencies="" dependenciesKind=""/>
+      <Unknown index="1302" dependencies="" dependenciesKind=""/>
+      <Unknown index="1303" dependencies="" dependenciesKind=""/>
+      <Unknown index="1304" dependencies="" dependenciesKind=""/>
+      <Unknown index="1305" dependencies="" dependenciesKind=""/>
+      <Unknown index="1306" dependencies="" dependenciesKind=""/>
+      <Unknown index="1307" dependencies="" dependenciesKind=""/>
+      <Unknown index="1308" dependencies="" dependenciesKind=""/>
+      <Unknown index="1309" dependencies="" dependenciesKind=""/>
+      <Unknown index="1310" dependencies="" dependenciesKind=""/>
+      <Unknown index="1311" dependencies="" dependenciesKind=""/>
+      <Unknown index="1312" dependencies="" dependenciesKind=""/>
+      <Unknown index="1313" dependencies="" dependenciesKind=""/>
+      <Unknown index="1314" dependencies="" dependenciesKind=""/>
+      <Unknown index="1315" dependencies="" dependenciesKind=""/>
+      <Unknown index="1316" dependencies="" dependenciesKind=""/>
+      <Unknown index="1317" dependencies="" dependenciesKind=""/>
+      <Unknown index="1318" dependencies="" dependenciesKind=""/>
+      <Unknown index="1319" dependencies="" dependenciesKind=""/>
+      <Unknown index="1320" dependencies="" dependenciesKind=""/>
+      <Unknown index="1321" dependencies="" dependenciesKind=""/>
+      <Unknown index="1322" dependencies="" dependenciesKind=""/>
+      <Unknown index="1323" dependencies="" dependenciesKind=""/>
+      <Unknown index="1324" dependencies="" dependenciesKind=""/>
+      <Unknown index="1325" dependencies="" dependenciesKind=""/>
+      <Unknown index="1326" dependencies="" dependenciesKind=""/>
+      <Unknown index="1327" dependencies="" dependenciesKind=""/>
+      <Unknown index="1328" dependencies="" dependenciesKind=""/>
+      <Unknown index="1329" dependencies="" dependenciesKind=""/>
+      <Unknown index="1330" dependencies="" dependenciesKind=""/>
+      <Unknown index="1331" dependencies="" dependenciesKind=""/>
+      <Unknown index="1332" dependencies="" dependenciesKind=""/>
+      <Unknown index="1333" dependencies="" dependenciesKind=""/>
+      <Unknown index="1334" dependencies="" dependenciesKind=""/>
+      <Unknown index="1335" dependencies="" dependenciesKind=""/>
+      <Unknown index="1336" dependencies="" dependenciesKind=""/>
+      <Unknown index="1337" dependencies="" dependenciesKind=""/>
+      <Unknown index="1338" dependencies="" dependenciesKind=""/>
+      <Unknown index="1339" dependencies="" dependenciesKind=""/>
+      <Unknown index="1340" dependencies="" dependenciesKind=""/>
+      <Unknown index="1341" dependencies="" dependenciesKind=""/>
+      <Unknown index="1342" dependencies="" dependenciesKind=""/>
+      <Unknown index="1343" dependencies="" dependenciesKind=""/>
+      <Unknown index="1344" dependencies="" dependenciesKind=""/>
+      <Unknown index="1345" dependencies="" dependenciesKind=""/>
+      <Unknown index="1346" dependencies="" dependenciesKind=""/>
+      <Unknown index="1347" dependencies="" dependenciesKind=""/>
+      <Unknown index="1348" dependencies="" dependenciesKind=""/>
+      <Unknown index="1349" dependencies="" dependenciesKind=""/>
+      <Unknown index="1350" dependencies="" dependenciesKind=""/>
+      <Unknown index="1351" dependencies="" dependenciesKind=""/>
+      <Unknown index="1352" dependencies="" dependenciesKind=""/>
+      <Unknown index="1353" dependencies="" dependenciesKind=""/>
+      <Unknown index="1354" dependencies="" dependenciesKind=""/>
+      <Unknown index="1355" dependencies="" dependenciesKind=""/>
+      <Unknown index="1356" dependencies="" dependenciesKind=""/>
+      <Unknown index="1357" dependencies="" dependenciesKind=""/>
+      <Unknown index="1358" dependencies="" dependenciesKind=""/>
+      <Unknown index="1359" dependencies="" dependenciesKind=""/>
+      <Unknown index="1360" dependencies="" dependenciesKind=""/>
+      <Unknown index="1361" dependencies="" dependenciesKind=""/>
+      <Unknown index="1362" dependencies="" dependenciesKind=""/>
+      <Unknown index="1363" dependencies="" dependenciesKind=""/>
+      <Unknown index="1364" dependencies="" dependenciesKind=""/>
+      <Unknown index="1365" dependencies="" dependenciesKind=""/>
+      <Unknown index="1366" dependencies="" dependenciesKind=""/>
+      <Unknown index="1367" dependencies="" dependenciesKind=""/>
+      <Unknown index="1368" dependencies="" dependenciesKind=""/>
+      <Unknown index="1369" dependencies="" dependenciesKind=""/>
+      <Unknown index="1370" dependencies="" dependenciesKind=""/>
+      <Unknown index="1371" dependencies="" dependenciesKind=""/>
+      <Unknown index="1372" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="144"/>

@@ -6,11 +6,16 @@
 //! version), the `CoSimulation` capability flags, `UnitDefinitions` for every unit in
 //! [`crate::variables::UNITS`] with their display units, `LogCategories`, `DefaultExperiment`
 //! (start 0, stop = default layout length / default speed, step 0.001 s), `ModelVariables` and
-//! `ModelStructure` (every output under `Outputs` and `InitialUnknowns`; no `dependencies`
-//! attribute, which in FMI 2.0 means "depends on all knowns").
+//! `ModelStructure`: every output under `Outputs` with `dependencies=""` and
+//! `dependenciesKind=""` (no output depends directly on an input: the `traction.torque` inputs
+//! act through the next `fmi2DoStep`, so a master that wires a controller around the FMU sees no
+//! algebraic loop; tested), and under `InitialUnknowns` without `dependencies` (after
+//! initialisation they depend on the parameters).
 //!
-//! The output is deterministic (no time stamp: `generationDateAndTime` is omitted on purpose so
-//! that the checked-in XML can be compared byte for byte with the generated one).
+//! Metadata: `version` (the crate version), `author`, `license` (Apache-2.0), `copyright`.
+//! `generationDateAndTime` is only in the packaged FMU's copy ([`generate_at`]): the commit time of
+//! the sources, so that packaging the same commit twice gives the same file; the checked-in XML
+//! ([`generate`]) has none, so that it can be compared byte for byte with the generated one.
 
 use crate::params::Params;
 use crate::variables::{self, Causality, UNITS};
@@ -55,17 +60,51 @@ fn start<'a>(name: &'a str, attrs: &[(&str, &str)]) -> BytesStart<'a> {
     e
 }
 
-/// Generates the complete `modelDescription.xml` text.
+/// Author of the model (the `author` attribute).
+pub const AUTHOR: &str = "LocoTrackWear developers";
+/// Licence of the model and its binaries (the `license` attribute).
+pub const LICENSE: &str = "Apache-2.0";
+/// The `copyright` attribute.
+pub const COPYRIGHT: &str = "Copyright 2026 LocoTrackWear developers";
+
+/// Generates the complete `modelDescription.xml` text (without `generationDateAndTime`: the
+/// checked-in copy).
 pub fn generate() -> Result<String, String> {
-    write_xml().map_err(|e| format!("modelDescription.xml generation failed: {e}"))
+    generate_at(None)
 }
 
-fn write_xml() -> Result<String, quick_xml::Error> {
+/// Generates `modelDescription.xml` with `generationDateAndTime` set to `date` (an `xs:dateTime`
+/// such as `2026-12-15T09:10:00Z`) when given: the packaged copy.
+pub fn generate_at(date: Option<&str>) -> Result<String, String> {
+    if let Some(d) = date {
+        if !is_utc_date_time(d) {
+            return Err(format!(
+                "generationDateAndTime {d:?} is not of the form YYYY-MM-DDThh:mm:ssZ"
+            ));
+        }
+    }
+    write_xml(date).map_err(|e| format!("modelDescription.xml generation failed: {e}"))
+}
+
+/// `YYYY-MM-DDThh:mm:ssZ` (the UTC form of `xs:dateTime` that the packager writes).
+fn is_utc_date_time(d: &str) -> bool {
+    let b = d.as_bytes();
+    b.len() == 20
+        && b.iter().enumerate().all(|(i, c)| match i {
+            4 | 7 => *c == b'-',
+            10 => *c == b'T',
+            13 | 16 => *c == b':',
+            19 => *c == b'Z',
+            _ => c.is_ascii_digit(),
+        })
+}
+
+fn write_xml(date: Option<&str>) -> Result<String, quick_xml::Error> {
     let table = variables::table();
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let tool = format!("{} {}", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION"));
-    w.write_event(Event::Start(start(
+    let mut root = start(
         "fmiModelDescription",
         &[
             ("fmiVersion", "2.0"),
@@ -75,11 +114,19 @@ fn write_xml() -> Result<String, quick_xml::Error> {
                 "description",
                 "Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear",
             ),
+            ("author", AUTHOR),
+            ("version", env!("CARGO_PKG_VERSION")),
+            ("copyright", COPYRIGHT),
+            ("license", LICENSE),
             ("generationTool", &tool),
-            ("variableNamingConvention", "structured"),
-            ("numberOfEventIndicators", "0"),
         ],
-    )))?;
+    );
+    if let Some(d) = date {
+        root.push_attribute(("generationDateAndTime", d));
+    }
+    root.push_attribute(("variableNamingConvention", "structured"));
+    root.push_attribute(("numberOfEventIndicators", "0"));
+    w.write_event(Event::Start(root))?;
     w.write_event(Event::Empty(start(
         "CoSimulation",
         &[
@@ -214,13 +261,23 @@ fn write_xml() -> Result<String, quick_xml::Error> {
         .filter(|(_, v)| v.causality == Causality::Output && v.initial != variables::Initial::Exact)
         .map(|(i, _)| (i + 1).to_string())
         .collect();
-    for (section, list) in [
-        ("Outputs", &outputs),
-        ("InitialUnknowns", &initial_unknowns),
+    // Outputs: no direct dependence on any input (module doc); InitialUnknowns: all knowns.
+    for (section, list, no_deps) in [
+        ("Outputs", &outputs, true),
+        ("InitialUnknowns", &initial_unknowns, false),
     ] {
         w.write_event(Event::Start(BytesStart::new(section)))?;
         for idx in list {
-            w.write_event(Event::Empty(start("Unknown", &[("index", idx)])))?;
+            let attrs: &[(&str, &str)] = if no_deps {
+                &[
+                    ("index", idx),
+                    ("dependencies", ""),
+                    ("dependenciesKind", ""),
+                ]
+            } else {
+                &[("index", idx)]
+            };
+            w.write_event(Event::Empty(start("Unknown", attrs)))?;
         }
         w.write_event(Event::End(BytesEnd::new(section)))?;
     }
@@ -250,5 +307,27 @@ mod tests {
             assert!(x.contains(&format!("name=\"{}\"", v.name)), "{}", v.name);
         }
         assert!(x.contains("canSerializeFMUstate=\"true\""));
+        assert!(!x.contains("generationDateAndTime"));
+        assert!(x.contains(&format!("version=\"{}\"", env!("CARGO_PKG_VERSION"))));
+        assert!(x.contains("license=\"Apache-2.0\""));
+    }
+
+    #[test]
+    fn packaged_copy_carries_the_date_and_only_that() {
+        let d = "2026-12-15T09:10:00Z";
+        let x = generate_at(Some(d)).unwrap();
+        assert!(x.contains(&format!("generationDateAndTime=\"{d}\"")));
+        let plain = generate().unwrap();
+        assert_eq!(
+            x.replace(&format!(" generationDateAndTime=\"{d}\""), ""),
+            plain
+        );
+        for bad in [
+            "2026-12-15 09:10:00",
+            "2026-12-15T09:10:00+01:00",
+            "yesterday",
+        ] {
+            assert!(generate_at(Some(bad)).is_err(), "{bad}");
+        }
     }
 }

@@ -274,6 +274,8 @@ const fn unit(
 /// Every unit a variable may use (XML `UnitDefinitions`). Display-unit factors convert the SI
 /// value to the display value.
 pub const UNITS: &[UnitDef] = &[
+    // dimensionless quantities (ratios, coefficients, creepages): FMI's unit "1"
+    unit("1", 0, 0, 0, 0, &[]),
     unit("m", 0, 1, 0, 0, &[("mm", 1e3), ("um", 1e6)]),
     unit("m2", 0, 2, 0, 0, &[("mm2", 1e6)]),
     unit("m4", 0, 4, 0, 0, &[]),
@@ -625,15 +627,15 @@ pub fn build_table() -> Vec<VariableDef> {
     // ---- track (docs/track.md: Table 2 and the assumed values) ----
     boolean(t, "track.flexible", "Flexible ballasted track (true) or rigid track (false)", |p| p.track.flexible, |p, v| p.track.flexible = v);
     real(t, "track.e_r", "Pa", 1e9, 1e12, "Rail elastic modulus E_r", |p| p.track.e_r, |p, v| p.track.e_r = v);
-    real(t, "track.nu_r", "", 0.0, 0.499, "Rail Poisson ratio (G = E / (2 (1 + nu)))", |p| p.track.nu_r, |p, v| p.track.nu_r = v);
+    real(t, "track.nu_r", "1", 0.0, 0.499, "Rail Poisson ratio (G = E / (2 (1 + nu)))", |p| p.track.nu_r, |p, v| p.track.nu_r = v);
     real(t, "track.rho_r", "kg/m3", 100.0, 3e4, "Rail density rho_r", |p| p.track.rho_r, |p, v| p.track.rho_r = v);
     real(t, "track.i_r0", "m4", 1e-9, 1e-2, "Torsional (polar) inertia of the rail I_r0", |p| p.track.i_r0, |p, v| p.track.i_r0 = v);
     real(t, "track.i_y", "m4", 1e-9, 1e-2, "Rail second moment of area about y (vertical bending) I_y", |p| p.track.i_y, |p, v| p.track.i_y = v);
     real(t, "track.i_z", "m4", 1e-9, 1e-2, "Rail second moment of area about z (lateral bending) I_z", |p| p.track.i_z, |p, v| p.track.i_z = v);
     real(t, "track.m_r", "kg/m", 1.0, 1000.0, "Rail mass per unit length m_r", |p| p.track.m_r, |p, v| p.track.m_r = v);
     real(t, "track.gk_r", "N.m2/rad", 1.0, 1e9, "Rail torsional stiffness G_r K_r", |p| p.track.gk_r, |p, v| p.track.gk_r = v);
-    real(t, "track.kappa_ry", "", 0.01, 1.0, "Rail lateral bending shear coefficient kappa_ry", |p| p.track.kappa_ry, |p, v| p.track.kappa_ry = v);
-    real(t, "track.kappa_rz", "", 0.01, 1.0, "Rail vertical bending shear coefficient kappa_rz", |p| p.track.kappa_rz, |p, v| p.track.kappa_rz = v);
+    real(t, "track.kappa_ry", "1", 0.01, 1.0, "Rail lateral bending shear coefficient kappa_ry", |p| p.track.kappa_ry, |p, v| p.track.kappa_ry = v);
+    real(t, "track.kappa_rz", "1", 0.01, 1.0, "Rail vertical bending shear coefficient kappa_rz", |p| p.track.kappa_rz, |p, v| p.track.kappa_rz = v);
     real(t, "track.h_torsion_centre", "m", 0.0, 0.5, "Height of the rail torsion centre below the rail top (assumed)", |p| p.track.h_torsion_centre, |p, v| p.track.h_torsion_centre = v);
     real(t, "track.rail_height", "m", 0.01, 0.5, "Rail height", |p| p.track.rail_height, |p, v| p.track.rail_height = v);
     real(t, "track.foot_width", "m", 0.01, 0.5, "Rail foot width b_f", |p| p.track.foot_width, |p, v| p.track.foot_width = v);
@@ -681,18 +683,18 @@ pub fn build_table() -> Vec<VariableDef> {
     integer(t, "track.irregularity.spectrum", 1, 2, "Irregularity spectrum: 1 Chinese mainline, 2 US FRA", |p| p.irregularity.spectrum, |p, v| p.irregularity.spectrum = v);
     integer(t, "track.irregularity.fra_class", 1, 6, "FRA track class 1..6 (spectrum 2)", |p| p.irregularity.fra_class, |p, v| p.irregularity.fra_class = v);
     integer(t, "track.irregularity.seed", i32::MIN, i32::MAX, "Seed of the random phases", |p| p.irregularity.seed, |p, v| p.irregularity.seed = v);
-    real(t, "track.irregularity.scale", "", 0.0, 100.0, "Amplitude scale factor", |p| p.irregularity.scale, |p, v| p.irregularity.scale = v);
+    real(t, "track.irregularity.scale", "1", 0.0, 100.0, "Amplitude scale factor", |p| p.irregularity.scale, |p, v| p.irregularity.scale = v);
     real(t, "track.irregularity.wavelength_min", "m", 0.1, 1000.0, "Shortest irregularity wavelength", |p| p.irregularity.wavelength_min, |p, v| p.irregularity.wavelength_min = v);
     real(t, "track.irregularity.wavelength_max", "m", 0.1, 1000.0, "Longest irregularity wavelength", |p| p.irregularity.wavelength_max, |p, v| p.irregularity.wavelength_max = v);
 
     // ---- contact ----
-    real_p(t, "contact.friction", "", 0.0, 1.5, "Wheel-rail friction coefficient (tunable)", |p| p.contact.friction, |p, v| p.contact.friction = v, Some(|s, v| s.set_friction(v)));
+    real_p(t, "contact.friction", "1", 0.0, 1.5, "Wheel-rail friction coefficient (tunable)", |p| p.contact.friction, |p, v| p.contact.friction = v, Some(|s, v| s.set_friction(v)));
     string(t, "contact.wheel_profile", "Wheel profile file name in resources/", |p| &p.contact.wheel_profile, |p, v| p.contact.wheel_profile = v.to_string());
     string(t, "contact.rail_profile", "Rail profile file name in resources/", |p| &p.contact.rail_profile, |p, v| p.contact.rail_profile = v.to_string());
     real(t, "contact.flange_back_spacing", "m", 1.0, 2.0, "Flange-back spacing of the wheelset", |p| p.contact.flange_back_spacing, |p, v| p.contact.flange_back_spacing = v);
     real(t, "contact.gauge_depth", "m", 0.0, 0.05, "Depth below the rail top at which the gauge is measured", |p| p.contact.gauge_depth, |p, v| p.contact.gauge_depth = v);
     real(t, "contact.e", "Pa", 1e9, 1e12, "Young's modulus of wheel and rail steel", |p| p.contact.e, |p, v| p.contact.e = v);
-    real(t, "contact.nu", "", 0.0, 0.499, "Poisson ratio of wheel and rail steel", |p| p.contact.nu, |p, v| p.contact.nu = v);
+    real(t, "contact.nu", "1", 0.0, 0.499, "Poisson ratio of wheel and rail steel", |p| p.contact.nu, |p, v| p.contact.nu = v);
     real(t, "contact.g_shear", "Pa", 1e9, 1e12, "Shear modulus of wheel and rail steel", |p| p.contact.g_shear, |p, v| p.contact.g_shear = v);
     real(t, "contact.normal_damping", "N.s/m", 0.0, 1e8, "Viscous damping of the normal contact (assumed; 0 = undamped Hertz)", |p| p.contact.normal_damping, |p, v| p.contact.normal_damping = v);
     boolean(t, "contact.hertz_conical", "Hertz constant: false = worn-shaped tread (3.86 R^-0.115), true = conical (4.57 R^-0.149)", |p| p.contact.hertz_conical, |p, v| p.contact.hertz_conical = v);
@@ -704,13 +706,13 @@ pub fn build_table() -> Vec<VariableDef> {
     integer(t, "wear.update_strategy", 0, 1, "Profile update strategy: 0 fixed profiles, 1 update once per wheel revolution", |p| p.wear.update_strategy, |p, v| p.wear.update_strategy = v);
     real(t, "wear.density", "kg/m3", 1000.0, 2e4, "Wheel steel density", |p| p.wear.density, |p, v| p.wear.density = v);
     real(t, "wear.filter_window", "m", 0.0, 0.05, "Moving-average filter window of the wear distribution", |p| p.wear.filter_window, |p, v| p.wear.filter_window = v);
-    real_p(t, "wear.mileage_factor", "", 0.0, 1e7, "Wear multiplication factor (tunable)", |p| p.wear.mileage_factor, |p, v| p.wear.mileage_factor = v, Some(|s, v| s.set_mileage_factor(v)));
+    real_p(t, "wear.mileage_factor", "1", 0.0, 1e7, "Wear multiplication factor (tunable)", |p| p.wear.mileage_factor, |p, v| p.wear.mileage_factor = v, Some(|s, v| s.set_mileage_factor(v)));
     real(t, "wear.fine_grid", "m", 1e-6, 1e-3, "Spacing of the fine wear accumulation grid", |p| p.wear.fine_grid, |p, v| p.wear.fine_grid = v);
 
     // ---- solver ----
     real(t, "solver.step", "s", 1e-7, 1e-2, "Internal integration step h", |p| p.solver.step, |p, v| p.solver.step = v);
-    real(t, "solver.psi", "", 0.0, 1.0, "Zhai's integration parameter psi", |p| p.solver.psi, |p, v| p.solver.psi = v);
-    real(t, "solver.phi", "", 0.0, 1.0, "Zhai's integration parameter phi", |p| p.solver.phi, |p, v| p.solver.phi = v);
+    real(t, "solver.psi", "1", 0.0, 1.0, "Zhai's integration parameter psi", |p| p.solver.psi, |p, v| p.solver.psi = v);
+    real(t, "solver.phi", "1", 0.0, 1.0, "Zhai's integration parameter phi", |p| p.solver.phi, |p, v| p.solver.phi = v);
 
     // ---- inputs ----
     for i in 0..4 {
@@ -744,18 +746,18 @@ pub fn build_table() -> Vec<VariableDef> {
         out_d(t, &format!("wheelset[{n}].y"), "m", "mm", "Wheelset lateral displacement relative to the track centre line (+ left)", |o, ix| o.wheelset[ix.ws].y, ix);
         out_d(t, &format!("wheelset[{n}].yaw"), "rad", "mrad", "Wheelset yaw angle relative to the track (+ nose left)", |o, ix| o.wheelset[ix.ws].yaw, ix);
         out(t, &format!("wheelset[{n}].angular_velocity"), "rad/s", "Wheelset spin speed", |o, ix| o.wheelset[ix.ws].angular_velocity, ix);
-        out(t, &format!("wheelset[{n}].unloading_ratio"), "", "Max over both wheels of (P_static - P)/P_static, 0 if none", |o, ix| o.wheelset[ix.ws].unloading_ratio, ix);
+        out(t, &format!("wheelset[{n}].unloading_ratio"), "1", "Max over both wheels of (P_static - P)/P_static, 0 if none", |o, ix| o.wheelset[ix.ws].unloading_ratio, ix);
         out_d(t, &format!("wheelset[{n}].gauge_widening"), "m", "mm", "Dynamic gauge widening under the wheelset (0 on rigid track)", |o, ix| o.wheelset[ix.ws].gauge_widening, ix);
         for (si, s) in ["left", "right"].iter().enumerate() {
             let ix = VarIndex { ws: w, side: si, k: 0 };
             let p = format!("wheelset[{n}].{s}");
             out(t, &format!("{p}.P"), "N", "Vertical wheel-rail force (wheel on rail, track z, + down on the rail)", |o, ix| o.wheelset[ix.ws].wheel[ix.side].p, ix);
             out(t, &format!("{p}.Q"), "N", "Lateral wheel-rail force (wheel on rail, + towards the field side)", |o, ix| o.wheelset[ix.ws].wheel[ix.side].q, ix);
-            out(t, &format!("{p}.derailment_coefficient"), "", "Derailment coefficient Q/P", |o, ix| o.wheelset[ix.ws].wheel[ix.side].derailment_coefficient, ix);
+            out(t, &format!("{p}.derailment_coefficient"), "1", "Derailment coefficient Q/P", |o, ix| o.wheelset[ix.ws].wheel[ix.side].derailment_coefficient, ix);
             out(t, &format!("{p}.creep_force_long"), "N", "Total longitudinal creep force on the wheel (contact axes)", |o, ix| o.wheelset[ix.ws].wheel[ix.side].creep_force_long, ix);
             out(t, &format!("{p}.creep_force_lat"), "N", "Total lateral creep force on the wheel (contact axes)", |o, ix| o.wheelset[ix.ws].wheel[ix.side].creep_force_lat, ix);
-            out(t, &format!("{p}.creepage_long"), "", "Longitudinal creepage of the main contact", |o, ix| o.wheelset[ix.ws].wheel[ix.side].creepage_long, ix);
-            out(t, &format!("{p}.creepage_lat"), "", "Lateral creepage of the main contact", |o, ix| o.wheelset[ix.ws].wheel[ix.side].creepage_lat, ix);
+            out(t, &format!("{p}.creepage_long"), "1", "Longitudinal creepage of the main contact", |o, ix| o.wheelset[ix.ws].wheel[ix.side].creepage_long, ix);
+            out(t, &format!("{p}.creepage_lat"), "1", "Lateral creepage of the main contact", |o, ix| o.wheelset[ix.ws].wheel[ix.side].creepage_lat, ix);
             out(t, &format!("{p}.spin"), "1/m", "Spin creepage of the main contact", |o, ix| o.wheelset[ix.ws].wheel[ix.side].spin, ix);
             out_int(t, &format!("{p}.contact_count"), "Number of contact points of the wheel", |o, ix| o.wheelset[ix.ws].wheel[ix.side].contact_count, ix);
             out(t, &format!("{p}.normal_force"), "N", "Normal force of the main contact", |o, ix| o.wheelset[ix.ws].wheel[ix.side].normal_force, ix);

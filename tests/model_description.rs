@@ -89,3 +89,31 @@ fn xml_is_consistent_with_table() {
     assert!((stop - 65.4).abs() < 1e-9, "stopTime {stop}");
     assert_eq!(attr(de, "stepSize"), Some("0.001"));
 }
+
+/// Every Real variable declares a unit (`"1"` for the dimensionless ones), every output is
+/// declared free of direct feedthrough (`dependencies=""`, `tests/feedthrough.rs` checks it on
+/// the model), and the metadata an importer shows is present.
+#[test]
+fn units_dependencies_and_metadata_declared() {
+    use locotrackwear::variables::VarType;
+    for v in variables::table() {
+        if v.var_type == VarType::Real {
+            assert!(v.unit.is_some(), "Real variable {} has no unit", v.name);
+        }
+    }
+    let x = model_description::generate().unwrap();
+    let one = x.find("<Unit name=\"1\">").expect("unit 1 defined");
+    assert!(x[one..].lines().nth(1).unwrap().trim() == "<BaseUnit/>");
+    let outputs = &x[x.find("<Outputs>").unwrap()..x.find("</Outputs>").unwrap()];
+    let n = outputs.matches("<Unknown ").count();
+    assert!(n > 1000);
+    assert_eq!(
+        outputs.matches("dependencies=\"\" dependenciesKind=\"\"").count(),
+        n
+    );
+    let init = &x[x.find("<InitialUnknowns>").unwrap()..x.find("</InitialUnknowns>").unwrap()];
+    assert!(!init.contains("dependencies"));
+    for a in ["author", "version", "copyright", "license"] {
+        assert!(attr(&x, a).is_some_and(|v| !v.is_empty()), "{a}");
+    }
+}

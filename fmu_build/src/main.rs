@@ -3,9 +3,10 @@
 //! Subcommands (run from anywhere inside the workspace; paths are relative to the workspace
 //! root, target directory = `$CARGO_TARGET_DIR` or `<root>/target`):
 //! - `xml`: writes `modelDescription/modelDescription.xml`, generated from the variable table;
-//! - `fmu`: `cargo build --release --lib` of the root crate, regenerates the XML and zips
+//! - `fmu`: `cargo build --profile fmu-release --lib` of the root crate (LTO, stripped),
+//!   regenerates the checked-in XML, and zips
 //!   `target/fmu/LocoTrackWear.fmu` with `modelDescription.xml`,
-//!   `binaries/linux64/LocoTrackWear.so` (copied from `target/release/liblocotrackwear.so`)
+//!   `binaries/linux64/LocoTrackWear.so` (copied from `target/fmu-release/liblocotrackwear.so`),
 //!   `resources/` (copied from `fmu_build/resources/`) and `documentation/index.html`
 //!   (generated from `docs/*.md` and the variable table, with the figures the pages show, see
 //!   [`documentation`]); the zip is deterministic (fixed time stamps, sorted entries);
@@ -99,19 +100,56 @@ fn collect_files(dir: &Path, rel: &str, out: &mut Vec<(String, PathBuf)>) -> Res
     Ok(())
 }
 
+/// Cargo profile of the packaged library (`Cargo.toml`: release + LTO, stripped).
+const FMU_PROFILE: &str = "fmu-release";
+
+/// The commit time of the sources as `YYYY-MM-DDThh:mm:ssZ` (the packaged XML's
+/// `generationDateAndTime`), or `None` outside a git checkout.
+fn commit_time() -> Option<String> {
+    let out = Command::new("git")
+        .current_dir(root())
+        .env("TZ", "UTC")
+        .args([
+            "log",
+            "-1",
+            "--format=%cd",
+            "--date=format-local:%Y-%m-%dT%H:%M:%SZ",
+        ])
+        .output()
+        .ok()?;
+    let s = String::from_utf8(out.stdout).ok()?.trim().to_string();
+    (out.status.success() && !s.is_empty()).then_some(s)
+}
+
 fn build_fmu() -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let status = Command::new(&cargo)
         .current_dir(root())
-        .args(["build", "--release", "--workspace"])
+        .args([
+            "build",
+            "--profile",
+            FMU_PROFILE,
+            "--lib",
+            "-p",
+            "locotrackwear",
+        ])
         .status()
         .map_err(|e| format!("cannot run {cargo}: {e}"))?;
     if !status.success() {
-        return Err(format!("cargo build --release --lib failed: {status}"));
+        return Err(format!(
+            "cargo build --profile {FMU_PROFILE} --lib failed: {status}"
+        ));
     }
-    let so = target_dir().join("release").join("liblocotrackwear.so");
+    let so = target_dir().join(FMU_PROFILE).join("liblocotrackwear.so");
     let so_bytes = fs::read(&so).map_err(|e| format!("{}: {e}", so.display()))?;
-    let xml = write_xml()?;
+    write_xml()?;
+    let date = commit_time();
+    if date.is_none() {
+        eprintln!(
+            "fmu_build: not a git checkout, modelDescription.xml without generationDateAndTime"
+        );
+    }
+    let xml = model_description::generate_at(date.as_deref())?;
 
     let res_dir = root().join("fmu_build").join("resources");
     let mut resources = Vec::new();

@@ -1147,7 +1147,7 @@ impl FlexibleTrack {
                 .fold((f64::INFINITY, 0.0f64), |(lo, hi), d| {
                     (lo.min(d.abs()), hi.max(d.abs()))
                 });
-            if !(dmin > 1e-14 * dmax) {
+            if dmin.is_nan() || dmin <= 1e-14 * dmax {
                 return Err(format!(
                     "track static solve: singular matrix (pivots {dmin:e} .. {dmax:e})"
                 ));
