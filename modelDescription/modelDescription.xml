@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{b01af423-ae56-d7e8-20f4-1be532cfeb5a}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" author="LocoTrackWear developers" version="0.1.0" copyright="Copyright 2026 LocoTrackWear developers" license="Apache-2.0" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{43f7cb27-d558-09c7-ec7c-5585879e9180}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" author="LocoTrackWear developers" version="0.1.0" copyright="Copyright 2026 LocoTrackWear developers" license="Apache-2.0" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LocoTrackWear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -5580,6 +5580,118 @@
     <ScalarVariable name="solver.coupling" valueReference="1372" description="Wheel/rail coupling: 0 explicit (reference), 1 implicit normal contact with the rail compliance of the step" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
+    <!-- index 1374 -->
+    <ScalarVariable name="wheelset[1].equivalent_conicity" valueReference="1373" description="Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 1375 -->
+    <ScalarVariable name="wheelset[1].left.flange_thickness" valueReference="1374" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1376 -->
+    <ScalarVariable name="wheelset[1].left.flange_height" valueReference="1375" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1377 -->
+    <ScalarVariable name="wheelset[1].left.flange_slope" valueReference="1376" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1378 -->
+    <ScalarVariable name="wheelset[1].right.flange_thickness" valueReference="1377" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1379 -->
+    <ScalarVariable name="wheelset[1].right.flange_height" valueReference="1378" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1380 -->
+    <ScalarVariable name="wheelset[1].right.flange_slope" valueReference="1379" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1381 -->
+    <ScalarVariable name="wheelset[2].equivalent_conicity" valueReference="1380" description="Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 1382 -->
+    <ScalarVariable name="wheelset[2].left.flange_thickness" valueReference="1381" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1383 -->
+    <ScalarVariable name="wheelset[2].left.flange_height" valueReference="1382" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1384 -->
+    <ScalarVariable name="wheelset[2].left.flange_slope" valueReference="1383" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1385 -->
+    <ScalarVariable name="wheelset[2].right.flange_thickness" valueReference="1384" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1386 -->
+    <ScalarVariable name="wheelset[2].right.flange_height" valueReference="1385" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1387 -->
+    <ScalarVariable name="wheelset[2].right.flange_slope" valueReference="1386" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1388 -->
+    <ScalarVariable name="wheelset[3].equivalent_conicity" valueReference="1387" description="Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 1389 -->
+    <ScalarVariable name="wheelset[3].left.flange_thickness" valueReference="1388" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1390 -->
+    <ScalarVariable name="wheelset[3].left.flange_height" valueReference="1389" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1391 -->
+    <ScalarVariable name="wheelset[3].left.flange_slope" valueReference="1390" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1392 -->
+    <ScalarVariable name="wheelset[3].right.flange_thickness" valueReference="1391" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1393 -->
+    <ScalarVariable name="wheelset[3].right.flange_height" valueReference="1392" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1394 -->
+    <ScalarVariable name="wheelset[3].right.flange_slope" valueReference="1393" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1395 -->
+    <ScalarVariable name="wheelset[4].equivalent_conicity" valueReference="1394" description="Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 1396 -->
+    <ScalarVariable name="wheelset[4].left.flange_thickness" valueReference="1395" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1397 -->
+    <ScalarVariable name="wheelset[4].left.flange_height" valueReference="1396" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1398 -->
+    <ScalarVariable name="wheelset[4].left.flange_slope" valueReference="1397" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1399 -->
+    <ScalarVariable name="wheelset[4].right.flange_thickness" valueReference="1398" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1400 -->
+    <ScalarVariable name="wheelset[4].right.flange_height" valueReference="1399" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1401 -->
+    <ScalarVariable name="wheelset[4].right.flange_slope" valueReference="1400" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -6812,6 +6924,34 @@
       <Unknown index="1370" dependencies="" dependenciesKind=""/>
       <Unknown index="1371" dependencies="" dependenciesKind=""/>
       <Unknown index="1372" dependencies="" dependenciesKind=""/>
+      <Unknown index="1374" dependencies="" dependenciesKind=""/>
+      <Unknown index="1375" dependencies="" dependenciesKind=""/>
+      <Unknown index="1376" dependencies="" dependenciesKind=""/>
+      <Unknown index="1377" dependencies="" dependenciesKind=""/>
+      <Unknown index="1378" dependencies="" dependenciesKind=""/>
+      <Unknown index="1379" dependencies="" dependenciesKind=""/>
+      <Unknown index="1380" dependencies="" dependenciesKind=""/>
+      <Unknown index="1381" dependencies="" dependenciesKind=""/>
+      <Unknown index="1382" dependencies="" dependenciesKind=""/>
+      <Unknown index="1383" dependencies="" dependenciesKind=""/>
+      <Unknown index="1384" dependencies="" dependenciesKind=""/>
+      <Unknown index="1385" dependencies="" dependenciesKind=""/>
+      <Unknown index="1386" dependencies="" dependenciesKind=""/>
+      <Unknown index="1387" dependencies="" dependenciesKind=""/>
+      <Unknown index="1388" dependencies="" dependenciesKind=""/>
+      <Unknown index="1389" dependencies="" dependenciesKind=""/>
+      <Unknown index="1390" dependencies="" dependenciesKind=""/>
+      <Unknown index="1391" dependencies="" dependenciesKind=""/>
+      <Unknown index="1392" dependencies="" dependenciesKind=""/>
+      <Unknown index="1393" dependencies="" dependenciesKind=""/>
+      <Unknown index="1394" dependencies="" dependenciesKind=""/>
+      <Unknown index="1395" dependencies="" dependenciesKind=""/>
+      <Unknown index="1396" dependencies="" dependenciesKind=""/>
+      <Unknown index="1397" dependencies="" dependenciesKind=""/>
+      <Unknown index="1398" dependencies="" dependenciesKind=""/>
+      <Unknown index="1399" dependencies="" dependenciesKind=""/>
+      <Unknown index="1400" dependencies="" dependenciesKind=""/>
+      <Unknown index="1401" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="144"/>
@@ -7927,6 +8067,34 @@
       <Unknown index="1254"/>
       <Unknown index="1255"/>
       <Unknown index="1256"/>
+      <Unknown index="1374"/>
+      <Unknown index="1375"/>
+      <Unknown index="1376"/>
+      <Unknown index="1377"/>
+      <Unknown index="1378"/>
+      <Unknown index="1379"/>
+      <Unknown index="1380"/>
+      <Unknown index="1381"/>
+      <Unknown index="1382"/>
+      <Unknown index="1383"/>
+      <Unknown index="1384"/>
+      <Unknown index="1385"/>
+      <Unknown index="1386"/>
+      <Unknown index="1387"/>
+      <Unknown index="1388"/>
+      <Unknown index="1389"/>
+      <Unknown index="1390"/>
+      <Unknown index="1391"/>
+      <Unknown index="1392"/>
+      <Unknown index="1393"/>
+      <Unknown index="1394"/>
+      <Unknown index="1395"/>
+      <Unknown index="1396"/>
+      <Unknown index="1397"/>
+      <Unknown index="1398"/>
+      <Unknown index="1399"/>
+      <Unknown index="1400"/>
+      <Unknown index="1401"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -283,7 +283,12 @@ impl WheelRail {
         &self.profiles[wi]
     }
 
-    /// Replaces the profile of wheel `wi` (wear update).
+    /// The fixed contact geometry (rails, placement).
+    pub fn geometry(&self) -> &WheelRailGeometry {
+        &self.geometry
+    }
+
+    /// Replaces the profile of wheel `wi` (a worn profile after a profile update).
     pub fn set_profile(&mut self, wi: usize, profile: WheelProfile) {
         self.profiles[wi] = profile;
     }

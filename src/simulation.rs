@@ -55,6 +55,7 @@ use crate::track::layout::Layout;
 use crate::track::rigid::Track;
 use crate::track::RailKinematics;
 use crate::vehicle::{dof, BodyFrame, Locomotive, WheelsetLoad, NBODY, NDOF};
+use crate::wear::maintenance::{flange_dimensions, wheelset_conicity, FlangeDimensions};
 use crate::wear::WearModel;
 use crate::zhai::{self, ZhaiParams};
 use serde::{Deserialize, Serialize};
@@ -125,6 +126,10 @@ pub struct WheelOutputs {
     pub wear_depth_max: f64,
     /// Wear depth at the output grid points `Outputs::wear_grid` (m).
     pub wear_depth: Vec<f64>,
+    /// EN 15313 flange thickness Sd, height Sh and slope qR of the current profile (m).
+    pub flange_thickness: f64,
+    pub flange_height: f64,
+    pub flange_slope: f64,
 }
 
 /// Outputs of one wheelset.
@@ -135,6 +140,8 @@ pub struct WheelsetOutputs {
     pub angular_velocity: f64,
     pub unloading_ratio: f64,
     pub gauge_widening: f64,
+    /// Equivalent conicity of the current wheel pair (EN 15302, 3 mm amplitude).
+    pub equivalent_conicity: f64,
     pub wheel: [WheelOutputs; 2],
 }
 
@@ -183,6 +190,9 @@ pub struct Simulation {
     frames: [BodyFrame; NBODY],
     profile_buf: (Vec<f64>, Vec<f64>),
     revolutions: [u64; NWHEEL],
+    /// Maintenance indicators of the current profiles (updated with each profile update).
+    flange: [FlangeDimensions; NWHEEL],
+    conicity: [f64; 4],
     outputs: Outputs,
     #[serde(skip)]
     timing: Option<StepTimings>,
@@ -288,10 +298,16 @@ impl Simulation {
             frames: [BodyFrame::default(); NBODY],
             profile_buf: (Vec::new(), Vec::new()),
             revolutions: [0; NWHEEL],
+            flange: [FlangeDimensions::default(); NWHEEL],
+            conicity: [f64::NAN; 4],
             outputs,
             timing: None,
             params,
         };
+        for wi in (0..NWHEEL).step_by(2) {
+            sim.update_indicators(wi);
+            sim.flange[wi + 1] = sim.flange[wi]; // both wheels start with the same profile
+        }
         sim.static_equilibrium()?;
         sim.update_outputs();
         Ok(sim)
@@ -532,7 +548,20 @@ impl Simulation {
             SimError::Unstable(format!("worn profile of wheel {} rejected: {e}", wi + 1))
         })?;
         self.wheel_rail.set_profile(wi, prof);
+        self.update_indicators(wi);
         Ok(())
+    }
+
+    /// Maintenance indicators of wheel `wi` and of its wheelset's pair (`wear::maintenance`).
+    fn update_indicators(&mut self, wi: usize) {
+        let wr = &self.wheel_rail;
+        self.flange[wi] = flange_dimensions(wr.profile(wi));
+        let w = wi / 2;
+        let (l, r) = (
+            wr.profile(wheel_index(w, Side::Left)),
+            wr.profile(wheel_index(w, Side::Right)),
+        );
+        self.conicity[w] = wheelset_conicity(wr.geometry(), l, r);
     }
 
     /// Instability detection: non-finite or diverging vehicle state, or non-finite track.
@@ -722,10 +751,18 @@ impl Simulation {
                     }
                 }
                 self.wear.depth_on_output_grid(wi, &mut out.wear_depth);
+                // 0 where a measuring point does not exist (never NaN in the outputs)
+                let fd = &self.flange[wi];
+                let or_zero = |v: f64| if v.is_finite() { v } else { 0.0 };
+                out.flange_thickness = or_zero(fd.sd);
+                out.flange_height = or_zero(fd.sh);
+                out.flange_slope = or_zero(fd.qr);
                 out.wear_area = self.wear.wear_area(wi);
                 out.wear_depth_max = self.wear.max_depth(wi);
             }
             wo.unloading_ratio = unload.max(0.0);
+            let c = self.conicity[w];
+            wo.equivalent_conicity = if c.is_finite() { c } else { 0.0 };
         }
     }
 }

@@ -784,6 +784,19 @@ pub fn build_table() -> Vec<VariableDef> {
 
     // ---- added later: appended so that the earlier value references stay ----
     integer(t, "solver.coupling", 0, 1, "Wheel/rail coupling: 0 explicit (reference), 1 implicit normal contact with the rail compliance of the step", |p| p.solver.coupling, |p, v| p.solver.coupling = v);
+    // maintenance indicators of the current (worn) profiles, updated with each profile update
+    for w in 0..4 {
+        let n = w + 1;
+        let ix = VarIndex { ws: w, ..VarIndex::default() };
+        out(t, &format!("wheelset[{n}].equivalent_conicity"), "1", "Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails", |o, ix| o.wheelset[ix.ws].equivalent_conicity, ix);
+        for (si, s) in ["left", "right"].iter().enumerate() {
+            let ix = VarIndex { ws: w, side: si, k: 0 };
+            let p = format!("wheelset[{n}].{s}");
+            out_d(t, &format!("{p}.flange_thickness"), "m", "mm", "Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)", |o, ix| o.wheelset[ix.ws].wheel[ix.side].flange_thickness, ix);
+            out_d(t, &format!("{p}.flange_height"), "m", "mm", "Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)", |o, ix| o.wheelset[ix.ws].wheel[ix.side].flange_height, ix);
+            out_d(t, &format!("{p}.flange_slope"), "m", "mm", "Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)", |o, ix| o.wheelset[ix.ws].wheel[ix.side].flange_slope, ix);
+        }
+    }
 
     std::mem::take(t)
 }

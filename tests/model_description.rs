@@ -108,7 +108,9 @@ fn units_dependencies_and_metadata_declared() {
     let n = outputs.matches("<Unknown ").count();
     assert!(n > 1000);
     assert_eq!(
-        outputs.matches("dependencies=\"\" dependenciesKind=\"\"").count(),
+        outputs
+            .matches("dependencies=\"\" dependenciesKind=\"\"")
+            .count(),
         n
     );
     let init = &x[x.find("<InitialUnknowns>").unwrap()..x.find("</InitialUnknowns>").unwrap()];

@@ -84,6 +84,7 @@
 //! completes revolutions) and reports each completed `2 pi`.
 
 pub mod filter;
+pub mod maintenance;
 pub mod update;
 pub mod usfd;
 
