@@ -98,12 +98,20 @@ def test_tunable_parameter_changed_mid_run(unzipped, model_description, vrs):
         fmu.setReal([vrs["wear.mileage_factor"]], [10.0])
         assert fmu.getReal([vrs["contact.friction"]]) == [0.15]
         assert fmu.getReal([vrs["wear.mileage_factor"]]) == [10.0]
-        # A fixed parameter is refused in step mode (fmi2Error -> FMICallException).
+        # A fixed parameter is refused in step mode (fmi2Error -> FMICallException); every
+        # fmi2Error puts the instance in the Error state, left with fmi2SetFMUstate to a
+        # state saved before the error.
+        saved = fmu.getFMUstate()
         with pytest.raises(FMICallException):
             fmu.setReal([vrs["vehicle.m_c"]], [50000.0])
+        with pytest.raises(FMICallException):
+            fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        fmu.setFMUstate(saved)
         # An out-of-range tunable value is refused too.
         with pytest.raises(FMICallException):
             fmu.setReal([vrs["contact.friction"]], [float("nan")])
+        fmu.setFMUstate(saved)
+        fmu.freeFMUstate(saved)
         for k in range(500, 1000):
             fmu.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
         (x,) = fmu.getReal([vrs["vehicle.position"]])

@@ -1,317 +1,13 @@
-//! FMI 2.0 C-ABI tests through the built shared library (`liblocotrackwear.so`, loaded with
-//! `libc::dlopen`), not through the Rust API. The library is the cdylib that cargo builds next
-//! to this test binary (`target/<profile>/liblocotrackwear.so`; `cargo test --release` builds
-//! it because the root package is selected). Names and value references are looked up in the
-//! variable table (the same table that generates modelDescription.xml).
-//!
-//! The logger: FMI declares it variadic; stable Rust cannot define variadic functions, so the
-//! test logger is a non-variadic `extern "C" fn` taking the five fixed arguments. That is sound
-//! because the FMU calls the logger with the message already formatted and printf-escaped as
-//! the format string and no variadic arguments; the logger reads only the fixed arguments.
+//! FMI 2.0 C-ABI tests through the built shared library (see `common/mod.rs`: loaded with
+//! `libc::dlopen`, not through the Rust API). Names and value references are looked up in the
+//! variable table (the same table that generates modelDescription.xml). The Error state after
+//! every `fmi2Error` is tested in `fmi_error_state.rs`.
 
+mod common;
+
+use common::*;
 use locotrackwear::fmi2::types::*;
-use locotrackwear::variables;
-use std::ffi::{c_char, c_void, CStr, CString};
-use std::path::PathBuf;
-use std::sync::{Mutex, OnceLock};
-
-type InstantiateFn = unsafe extern "C" fn(
-    Fmi2String,
-    Fmi2Type,
-    Fmi2String,
-    Fmi2String,
-    *const Fmi2CallbackFunctions,
-    Fmi2Boolean,
-    Fmi2Boolean,
-) -> Fmi2Component;
-type SetupFn =
-    unsafe extern "C" fn(Fmi2Component, Fmi2Boolean, f64, f64, Fmi2Boolean, f64) -> Fmi2Status;
-type CompFn = unsafe extern "C" fn(Fmi2Component) -> Fmi2Status;
-type FreeFn = unsafe extern "C" fn(Fmi2Component);
-type DoStepFn = unsafe extern "C" fn(Fmi2Component, f64, f64, Fmi2Boolean) -> Fmi2Status;
-type GetRealFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut f64) -> Fmi2Status;
-type SetRealFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const f64) -> Fmi2Status;
-type GetIntFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut i32) -> Fmi2Status;
-type SetIntFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const i32) -> Fmi2Status;
-type GetStrFn =
-    unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut Fmi2String) -> Fmi2Status;
-type SetStrFn =
-    unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const Fmi2String) -> Fmi2Status;
-type GetStateFn = unsafe extern "C" fn(Fmi2Component, *mut Fmi2FmuState) -> Fmi2Status;
-type SetStateFn = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState) -> Fmi2Status;
-type SerSizeFn = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut usize) -> Fmi2Status;
-type SerFn = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut c_char, usize) -> Fmi2Status;
-type DeSerFn =
-    unsafe extern "C" fn(Fmi2Component, *const c_char, usize, *mut Fmi2FmuState) -> Fmi2Status;
-type StatusFn = unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut i32) -> Fmi2Status;
-type RealStatusFn = unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut f64) -> Fmi2Status;
-type DebugFn =
-    unsafe extern "C" fn(Fmi2Component, Fmi2Boolean, usize, *const Fmi2String) -> Fmi2Status;
-
-/// The FMI functions of the loaded library.
-struct Fmu {
-    instantiate: InstantiateFn,
-    setup: SetupFn,
-    enter: CompFn,
-    exit: CompFn,
-    terminate: CompFn,
-    reset: CompFn,
-    cancel: CompFn,
-    free: FreeFn,
-    do_step: DoStepFn,
-    get_real: GetRealFn,
-    set_real: SetRealFn,
-    get_int: GetIntFn,
-    set_int: SetIntFn,
-    get_str: GetStrFn,
-    set_str: SetStrFn,
-    get_state: GetStateFn,
-    set_state: SetStateFn,
-    free_state: GetStateFn,
-    ser_size: SerSizeFn,
-    ser: SerFn,
-    deser: DeSerFn,
-    get_status: StatusFn,
-    get_real_status: RealStatusFn,
-    set_debug: DebugFn,
-}
-
-// SAFETY: function pointers into a library that is never unloaded.
-unsafe impl Send for Fmu {}
-unsafe impl Sync for Fmu {}
-
-/// The cdylib built by the same `cargo test` invocation: cargo writes it to
-/// `target/<profile>/deps/liblocotrackwear.so`, next to this test executable (the copy in
-/// `target/<profile>/` is only refreshed by `cargo build` and may be stale, so it is not used).
-fn so_path() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let p = exe.parent().unwrap().join("liblocotrackwear.so");
-    assert!(
-        p.exists(),
-        "{} not found: run `cargo test` from the workspace root (it builds the cdylib)",
-        p.display()
-    );
-    p
-}
-
-/// Reinterprets a `dlsym` result as a function pointer of type `T`.
-unsafe fn fn_ptr<T: Copy>(p: *mut c_void) -> T {
-    assert_eq!(std::mem::size_of::<T>(), std::mem::size_of::<*mut c_void>());
-    std::mem::transmute_copy(&p)
-}
-
-fn fmu() -> &'static Fmu {
-    static F: OnceLock<Fmu> = OnceLock::new();
-    F.get_or_init(|| unsafe {
-        let path = CString::new(so_path().to_string_lossy().as_bytes()).unwrap();
-        let h = libc::dlopen(path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL);
-        assert!(!h.is_null(), "dlopen failed");
-        macro_rules! s {
-            ($n:literal) => {{
-                let c = CString::new($n).unwrap();
-                let p = libc::dlsym(h, c.as_ptr());
-                assert!(!p.is_null(), "missing symbol {}", $n);
-                fn_ptr(p)
-            }};
-        }
-        Fmu {
-            instantiate: s!("fmi2Instantiate"),
-            setup: s!("fmi2SetupExperiment"),
-            enter: s!("fmi2EnterInitializationMode"),
-            exit: s!("fmi2ExitInitializationMode"),
-            terminate: s!("fmi2Terminate"),
-            reset: s!("fmi2Reset"),
-            cancel: s!("fmi2CancelStep"),
-            free: s!("fmi2FreeInstance"),
-            do_step: s!("fmi2DoStep"),
-            get_real: s!("fmi2GetReal"),
-            set_real: s!("fmi2SetReal"),
-            get_int: s!("fmi2GetInteger"),
-            set_int: s!("fmi2SetInteger"),
-            get_str: s!("fmi2GetString"),
-            set_str: s!("fmi2SetString"),
-            get_state: s!("fmi2GetFMUstate"),
-            set_state: s!("fmi2SetFMUstate"),
-            free_state: s!("fmi2FreeFMUstate"),
-            ser_size: s!("fmi2SerializedFMUstateSize"),
-            ser: s!("fmi2SerializeFMUstate"),
-            deser: s!("fmi2DeSerializeFMUstate"),
-            get_status: s!("fmi2GetStatus"),
-            get_real_status: s!("fmi2GetRealStatus"),
-            set_debug: s!("fmi2SetDebugLogging"),
-        }
-    })
-}
-
-/// Messages received by the logger of one instance (the component environment points here).
-#[derive(Default)]
-struct Log(Mutex<Vec<(i32, String, String)>>);
-
-impl Log {
-    fn contains(&self, s: &str) -> bool {
-        self.0.lock().unwrap().iter().any(|(_, _, m)| m.contains(s))
-    }
-    fn last(&self) -> String {
-        self.0
-            .lock()
-            .unwrap()
-            .last()
-            .map(|x| x.2.clone())
-            .unwrap_or_default()
-    }
-    fn clear(&self) {
-        self.0.lock().unwrap().clear();
-    }
-}
-
-extern "C" fn test_logger(
-    env: *mut c_void,
-    _name: *const c_char,
-    status: Fmi2Status,
-    category: *const c_char,
-    message: *const c_char,
-) {
-    let log = unsafe { &*(env as *const Log) };
-    let s = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
-    log.0
-        .lock()
-        .unwrap()
-        .push((status, s(category), s(message)));
-}
-
-fn callbacks(log: &Log) -> Fmi2CallbackFunctions {
-    Fmi2CallbackFunctions {
-        // SAFETY: see the module doc: the FMU passes no variadic arguments.
-        logger: Some(unsafe {
-            std::mem::transmute::<
-                extern "C" fn(*mut c_void, *const c_char, Fmi2Status, *const c_char, *const c_char),
-                Fmi2CallbackLogger,
-            >(test_logger)
-        }),
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: log as *const Log as *mut c_void,
-    }
-}
-
-fn resource_uri() -> CString {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu_build/resources");
-    std::fs::create_dir_all(&d).unwrap();
-    let s = d.to_string_lossy().replace('%', "%25").replace(' ', "%20");
-    CString::new(format!("file://{s}")).unwrap()
-}
-
-fn guid() -> CString {
-    CString::new(variables::guid()).unwrap()
-}
-
-fn vr(name: &str) -> u32 {
-    variables::by_name(name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .value_reference
-}
-
-/// An instance with its own log, freed on drop.
-struct Inst {
-    c: Fmi2Component,
-    log: Box<Log>,
-    _cb: Box<Fmi2CallbackFunctions>,
-}
-
-impl Inst {
-    fn new() -> Self {
-        let log = Box::<Log>::default();
-        let cb = Box::new(callbacks(&log));
-        let name = CString::new("test").unwrap();
-        let c = unsafe {
-            (fmu().instantiate)(
-                name.as_ptr(),
-                FMI2_CO_SIMULATION,
-                guid().as_ptr(),
-                resource_uri().as_ptr(),
-                &*cb,
-                FMI2_FALSE,
-                FMI2_FALSE,
-            )
-        };
-        assert!(!c.is_null(), "fmi2Instantiate failed: {}", log.last());
-        Self { c, log, _cb: cb }
-    }
-
-    fn initialised(stop: Option<f64>) -> Self {
-        let i = Self::new();
-        let f = fmu();
-        unsafe {
-            let (d, t) = stop.map_or((FMI2_FALSE, 0.0), |t| (FMI2_TRUE, t));
-            assert_eq!((f.setup)(i.c, FMI2_FALSE, 0.0, 0.0, d, t), FMI2_OK);
-            assert_eq!((f.enter)(i.c), FMI2_OK);
-            assert_eq!((f.exit)(i.c), FMI2_OK, "{}", i.log.last());
-        }
-        i
-    }
-
-    fn get_real(&self, vr: u32) -> (Fmi2Status, f64) {
-        let mut v = f64::NAN;
-        let s = unsafe { (fmu().get_real)(self.c, &vr, 1, &mut v) };
-        (s, v)
-    }
-
-    fn set_real(&self, vr: u32, v: f64) -> Fmi2Status {
-        unsafe { (fmu().set_real)(self.c, &vr, 1, &v) }
-    }
-
-    fn step(&self, t: f64, h: f64) -> Fmi2Status {
-        unsafe { (fmu().do_step)(self.c, t, h, FMI2_TRUE) }
-    }
-
-    /// Runs n steps of h from t0 and returns every Real output after each step.
-    fn run(&self, t0: f64, h: f64, n: usize) -> Vec<f64> {
-        let outs: Vec<u32> = variables::table()
-            .iter()
-            .filter(|v| {
-                v.causality == variables::Causality::Output
-                    && v.var_type == variables::VarType::Real
-            })
-            .map(|v| v.value_reference)
-            .collect();
-        let mut all = Vec::new();
-        let mut buf = vec![0.0; outs.len()];
-        for k in 0..n {
-            assert_eq!(
-                self.step(t0 + k as f64 * h, h),
-                FMI2_OK,
-                "{}",
-                self.log.last()
-            );
-            let s =
-                unsafe { (fmu().get_real)(self.c, outs.as_ptr(), outs.len(), buf.as_mut_ptr()) };
-            assert_eq!(s, FMI2_OK);
-            all.extend_from_slice(&buf);
-        }
-        all
-    }
-
-    fn serialize_state(&self, st: Fmi2FmuState) -> Vec<u8> {
-        let f = fmu();
-        let mut n = 0usize;
-        unsafe {
-            assert_eq!((f.ser_size)(self.c, st, &mut n), FMI2_OK);
-            let mut b = vec![0u8; n];
-            assert_eq!(
-                (f.ser)(self.c, st, b.as_mut_ptr() as *mut c_char, n),
-                FMI2_OK
-            );
-            b
-        }
-    }
-}
-
-impl Drop for Inst {
-    fn drop(&mut self) {
-        unsafe { (fmu().free)(self.c) };
-    }
-}
+use std::ffi::{c_char, CStr, CString};
 
 #[test]
 fn only_fmi_symbols_are_exported() {
@@ -462,41 +158,105 @@ fn null_component_and_pointers_and_unknown_vr() {
         let mut st: Fmi2FmuState = std::ptr::null_mut();
         assert_eq!((f.get_state)(null, &mut st), FMI2_ERROR);
     }
+    // Each bad call on an instance in StepComplete: fmi2Error, a message, the Error state;
+    // then back to the saved StepComplete state with fmi2SetFMUstate.
     let i = Inst::initialised(None);
+    let st0 = i.get_state();
     let p = vr("vehicle.position");
-    unsafe {
-        let mut x = 0.0;
-        assert_eq!((f.get_real)(i.c, std::ptr::null(), 1, &mut x), FMI2_ERROR);
-        assert_eq!((f.get_real)(i.c, &p, 1, std::ptr::null_mut()), FMI2_ERROR);
-        assert_eq!(
-            (f.get_real)(i.c, std::ptr::null(), 0, std::ptr::null_mut()),
-            FMI2_OK
+    let int_vr = vr("track.modes.lateral");
+    let wp = vr("contact.wheel_profile");
+    let unknown = 1_000_000u32;
+    let null_str = [std::ptr::null::<c_char>()];
+    type BadCall<'a> = (&'a str, Box<dyn Fn() -> Fmi2Status + 'a>, &'a str);
+    let mut x = 0.0;
+    let xp = &mut x as *mut f64;
+    let cases: Vec<BadCall> = unsafe {
+        vec![
+            (
+                "get_real vr NULL",
+                Box::new(|| (f.get_real)(i.c, std::ptr::null(), 1, xp)),
+                "vr or value is NULL",
+            ),
+            (
+                "get_real value NULL",
+                Box::new(|| (f.get_real)(i.c, &p, 1, std::ptr::null_mut())),
+                "vr or value is NULL",
+            ),
+            (
+                "set_real vr NULL",
+                Box::new(|| (f.set_real)(i.c, std::ptr::null(), 1, xp)),
+                "vr or value is NULL",
+            ),
+            (
+                "unknown vr",
+                Box::new(|| (f.get_real)(i.c, &unknown, 1, xp)),
+                "unknown value reference 1000000",
+            ),
+            (
+                "Integer through GetReal",
+                Box::new(|| (f.get_real)(i.c, &int_vr, 1, xp)),
+                "is a Integer variable, not a Real",
+            ),
+            (
+                "Real through GetInteger",
+                Box::new(|| {
+                    let mut n = 0i32;
+                    (f.get_int)(i.c, &p, 1, &mut n)
+                }),
+                "not a Integer",
+            ),
+            (
+                "Real through GetString",
+                Box::new(|| {
+                    let mut s: Fmi2String = std::ptr::null();
+                    (f.get_str)(i.c, &p, 1, &mut s)
+                }),
+                "not a String",
+            ),
+            (
+                "NULL string value",
+                Box::new(|| (f.set_str)(i.c, &wp, 1, null_str.as_ptr())),
+                "string value is NULL",
+            ),
+            (
+                "set_state NULL",
+                Box::new(|| (f.set_state)(i.c, std::ptr::null_mut())),
+                "unknown FMU state",
+            ),
+            (
+                "set_state bogus",
+                Box::new(|| (f.set_state)(i.c, 0x1234usize as Fmi2FmuState)),
+                "unknown FMU state",
+            ),
+            (
+                "free_state bogus",
+                Box::new(|| {
+                    let mut b = 0x1234usize as Fmi2FmuState;
+                    (f.free_state)(i.c, &mut b)
+                }),
+                "unknown FMU state",
+            ),
+            (
+                "get_status NULL",
+                Box::new(|| (f.get_status)(i.c, FMI2_DO_STEP_STATUS, std::ptr::null_mut())),
+                "value is NULL",
+            ),
+        ]
+    };
+    for (what, call, needle) in cases {
+        i.log.clear();
+        assert_eq!(call(), FMI2_ERROR, "{what}");
+        assert!(i.log.contains(needle), "{what}: {}", i.log.all());
+        assert!(
+            i.log.contains("now in the Error state"),
+            "{what}: {}",
+            i.log.all()
         );
-        assert_eq!((f.set_real)(i.c, std::ptr::null(), 1, &x), FMI2_ERROR);
-        let unknown = 1_000_000u32;
-        assert_eq!((f.get_real)(i.c, &unknown, 1, &mut x), FMI2_ERROR);
-        assert!(i.log.contains("unknown value reference 1000000"));
-        // Type mismatch: an Integer variable through fmi2GetReal.
-        let int_vr = vr("track.modes.lateral");
-        assert_eq!((f.get_real)(i.c, &int_vr, 1, &mut x), FMI2_ERROR);
-        let mut n = 0i32;
-        assert_eq!((f.get_int)(i.c, &p, 1, &mut n), FMI2_ERROR);
-        let mut s: Fmi2String = std::ptr::null();
-        assert_eq!((f.get_str)(i.c, &p, 1, &mut s), FMI2_ERROR);
-        let strs = [std::ptr::null::<c_char>()];
-        let wp = vr("contact.wheel_profile");
-        assert_eq!((f.set_str)(i.c, &wp, 1, strs.as_ptr()), FMI2_ERROR);
-        assert_eq!((f.set_state)(i.c, std::ptr::null_mut()), FMI2_ERROR);
-        let mut bogus = 0x1234usize as Fmi2FmuState;
-        assert_eq!((f.set_state)(i.c, bogus), FMI2_ERROR);
-        assert_eq!((f.free_state)(i.c, &mut bogus), FMI2_ERROR);
-        assert_eq!(
-            (f.get_status)(i.c, FMI2_DO_STEP_STATUS, std::ptr::null_mut()),
-            FMI2_ERROR
-        );
-        // The instance still works after all these rejected calls.
-        assert_eq!(i.step(0.0, 0.01), FMI2_OK);
+        assert_eq!(i.probe_state(), "Error", "{what}");
+        assert_eq!(unsafe { (f.set_state)(i.c, st0) }, FMI2_OK, "{what}");
     }
+    // Recovered: the instance steps again.
+    assert_eq!(i.step(0.0, 0.01), FMI2_OK, "{}", i.log.last());
 }
 
 #[test]
@@ -504,61 +264,137 @@ fn calls_in_wrong_state_return_error() {
     let f = fmu();
     let p = vr("vehicle.position");
     let m_c = vr("vehicle.m_c");
+    let mu = vr("contact.friction");
+    let i = Inst::new();
+    // One saved state per mode: each illegal call below starts from one of them (an illegal
+    // call puts the instance in the Error state; fmi2SetFMUstate brings it back).
+    let s_inst = i.get_state();
+    unsafe { assert_eq!((f.enter)(i.c), FMI2_OK) };
+    let s_init = i.get_state();
+    unsafe { assert_eq!((f.exit)(i.c), FMI2_OK) };
+    let s_step = i.get_state();
+    unsafe { assert_eq!((f.terminate)(i.c), FMI2_OK) };
+    let s_term = i.get_state();
+    let (mut x, mut st) = (0.0, 0);
+    let (xp, stp) = (&mut x as *mut f64, &mut st as *mut i32);
+    type Illegal<'a> = (
+        Fmi2FmuState,
+        &'a str,
+        &'a str,
+        Box<dyn Fn() -> Fmi2Status + 'a>,
+    );
+    let c = i.c;
+    let illegal: Vec<Illegal> = unsafe {
+        vec![
+            (
+                s_inst,
+                "Instantiated",
+                "get",
+                Box::new(|| (f.get_real)(c, &p, 1, xp)),
+            ),
+            (s_inst, "Instantiated", "exit", Box::new(|| (f.exit)(c))),
+            (
+                s_inst,
+                "Instantiated",
+                "step",
+                Box::new(|| (f.do_step)(c, 0.0, 1e-3, 1)),
+            ),
+            (
+                s_inst,
+                "Instantiated",
+                "terminate",
+                Box::new(|| (f.terminate)(c)),
+            ),
+            (s_inst, "Instantiated", "cancel", Box::new(|| (f.cancel)(c))),
+            (
+                s_inst,
+                "Instantiated",
+                "status",
+                Box::new(|| (f.get_status)(c, FMI2_DO_STEP_STATUS, stp)),
+            ),
+            (
+                s_init,
+                "InitializationMode",
+                "setup",
+                Box::new(|| (f.setup)(c, 0, 0.0, 0.0, 0, 0.0)),
+            ),
+            (
+                s_init,
+                "InitializationMode",
+                "enter",
+                Box::new(|| (f.enter)(c)),
+            ),
+            (
+                s_init,
+                "InitializationMode",
+                "step",
+                Box::new(|| (f.do_step)(c, 0.0, 1e-3, 1)),
+            ),
+            (
+                s_init,
+                "InitializationMode",
+                "terminate",
+                Box::new(|| (f.terminate)(c)),
+            ),
+            (s_step, "StepComplete", "exit", Box::new(|| (f.exit)(c))),
+            (s_step, "StepComplete", "enter", Box::new(|| (f.enter)(c))),
+            (
+                s_step,
+                "StepComplete",
+                "setup",
+                Box::new(|| (f.setup)(c, 0, 0.0, 0.0, 0, 0.0)),
+            ),
+            (s_step, "StepComplete", "cancel", Box::new(|| (f.cancel)(c))),
+            (
+                s_term,
+                "Terminated",
+                "step",
+                Box::new(|| (f.do_step)(c, 0.0, 1e-3, 1)),
+            ),
+            (
+                s_term,
+                "Terminated",
+                "set tunable",
+                Box::new(|| (f.set_real)(c, &mu, 1, &0.2)),
+            ),
+            (
+                s_term,
+                "Terminated",
+                "terminate",
+                Box::new(|| (f.terminate)(c)),
+            ),
+        ]
+    };
     unsafe {
-        // Instantiated.
-        let i = Inst::new();
-        let mut x = 0.0;
-        assert_eq!((f.get_real)(i.c, &p, 1, &mut x), FMI2_ERROR);
-        assert!(i.log.contains("illegal call"), "{}", i.log.last());
-        assert_eq!((f.exit)(i.c), FMI2_ERROR);
-        assert_eq!(i.step(0.0, 0.001), FMI2_ERROR);
-        assert_eq!((f.terminate)(i.c), FMI2_ERROR);
-        assert_eq!((f.cancel)(i.c), FMI2_ERROR);
-        let mut st = 0;
-        assert_eq!(
-            (f.get_status)(i.c, FMI2_DO_STEP_STATUS, &mut st),
-            FMI2_ERROR
-        );
-        // Initialization mode.
-        assert_eq!((f.enter)(i.c), FMI2_OK);
-        assert_eq!((f.setup)(i.c, 0, 0.0, 0.0, 0, 0.0), FMI2_ERROR);
-        assert_eq!((f.enter)(i.c), FMI2_ERROR);
-        assert_eq!(i.step(0.0, 0.001), FMI2_ERROR);
-        assert_eq!((f.terminate)(i.c), FMI2_ERROR);
-        assert_eq!((f.get_real)(i.c, &p, 1, &mut x), FMI2_OK);
-        // Step complete.
-        assert_eq!((f.exit)(i.c), FMI2_OK);
-        assert_eq!((f.exit)(i.c), FMI2_ERROR);
-        assert_eq!((f.enter)(i.c), FMI2_ERROR);
-        assert_eq!((f.setup)(i.c, 0, 0.0, 0.0, 0, 0.0), FMI2_ERROR);
-        assert_eq!((f.cancel)(i.c), FMI2_ERROR);
+        for (saved, state, what, call) in &illegal {
+            assert_eq!((f.set_state)(c, *saved), FMI2_OK, "{state} {what}");
+            i.log.clear();
+            assert_eq!(call(), FMI2_ERROR, "{state} {what}");
+            assert!(
+                i.log.contains(&format!("illegal call in state {state}")),
+                "{state} {what}: {}",
+                i.log.all()
+            );
+            assert_eq!(i.probe_state(), "Error", "{state} {what}");
+        }
+        // The legal calls of each state.
+        assert_eq!((f.set_state)(c, s_init), FMI2_OK);
+        assert_eq!((f.get_real)(c, &p, 1, xp), FMI2_OK);
+        assert_eq!((f.set_state)(c, s_step), FMI2_OK);
+        assert_eq!((f.get_status)(c, FMI2_DO_STEP_STATUS, stp), FMI2_DISCARD);
         i.log.clear();
-        assert_eq!(
-            i.set_real(m_c, 50000.0),
-            FMI2_ERROR,
-            "fixed parameter in step mode"
-        );
+        assert_eq!(i.set_real(m_c, 50000.0), FMI2_ERROR, "fixed parameter");
         assert!(
             i.log.contains("vehicle.m_c is a fixed parameter"),
             "{}",
-            i.log.last()
+            i.log.all()
         );
-        assert_eq!(
-            (f.get_status)(i.c, FMI2_DO_STEP_STATUS, &mut st),
-            FMI2_DISCARD
-        );
-        // Terminated.
-        assert_eq!((f.terminate)(i.c), FMI2_OK);
-        assert_eq!(i.step(0.0, 0.001), FMI2_ERROR);
-        assert_eq!(i.set_real(vr("contact.friction"), 0.2), FMI2_ERROR);
-        assert_eq!((f.terminate)(i.c), FMI2_ERROR);
-        assert_eq!((f.get_real)(i.c, &p, 1, &mut x), FMI2_OK);
+        assert_eq!((f.set_state)(c, s_term), FMI2_OK);
+        assert_eq!((f.get_real)(c, &p, 1, xp), FMI2_OK);
         // Reset returns to Instantiated with default start values.
-        assert_eq!((f.reset)(i.c), FMI2_OK);
-        assert_eq!((f.get_real)(i.c, &p, 1, &mut x), FMI2_ERROR);
-        assert_eq!((f.enter)(i.c), FMI2_OK);
-        let (s, mc) = i.get_real(m_c);
-        assert_eq!((s, mc), (FMI2_OK, 61882.0));
+        assert_eq!((f.reset)(c), FMI2_OK);
+        assert_eq!((f.enter)(c), FMI2_OK);
+        assert_eq!(i.get_real(m_c), (FMI2_OK, 61882.0));
     }
 }
 
@@ -615,6 +451,21 @@ fn nan_and_out_of_range_parameters_rejected_with_message() {
     let f = fmu();
     let i = Inst::new();
     let mu = vr("contact.friction");
+    let wp = vr("contact.wheel_profile");
+    let s0 = i.get_state();
+    // Every rejection: fmi2Error with the message, the Error state, the value not applied
+    // (read back in the Error state); then back to the saved state.
+    let rejected = |call: &dyn Fn() -> Fmi2Status, needle: &str| unsafe {
+        i.log.clear();
+        assert_eq!(call(), FMI2_ERROR, "{needle}");
+        assert!(i.log.contains(needle), "{needle}: log {:?}", i.log.all());
+        assert_eq!(i.get_real(mu), (FMI2_OK, 0.3), "{needle}");
+        let mut s: Fmi2String = std::ptr::null();
+        assert_eq!((f.get_str)(i.c, &wp, 1, &mut s), FMI2_OK);
+        assert_eq!(CStr::from_ptr(s).to_str().unwrap(), "S1002_wheel.csv");
+        assert_eq!(i.probe_state(), "Error", "{needle}");
+        assert_eq!((f.set_state)(i.c, s0), FMI2_OK);
+    };
     for (name, bad, needle) in [
         ("contact.friction", f64::NAN, "contact.friction = NaN"),
         ("contact.friction", 2.0, "outside its range [0.0, 1.5]"),
@@ -624,31 +475,23 @@ fn nan_and_out_of_range_parameters_rejected_with_message() {
         ("solver.step", 0.0, "solver.step = 0"),
         ("traction.torque[1]", f64::NAN, "traction.torque[1] = NaN"),
     ] {
-        i.log.clear();
-        assert_eq!(i.set_real(vr(name), bad), FMI2_ERROR, "{name} = {bad}");
-        assert!(i.log.contains(needle), "{name}: log {:?}", i.log.last());
+        rejected(&|| i.set_real(vr(name), bad), needle);
     }
+    let modes = vr("track.modes.lateral");
+    let dir = vr("track.curve.direction");
+    // A file name with '%' and a directory: rejected, and the '%' reaches the logger escaped
+    // for printf.
+    let bad = CString::new("../a%d.csv").unwrap();
     unsafe {
-        let modes = vr("track.modes.lateral");
-        assert_eq!((f.set_int)(i.c, &modes, 1, &0), FMI2_ERROR);
-        assert!(i
-            .log
-            .contains("track.modes.lateral = 0 is outside its range"));
-        let dir = vr("track.curve.direction");
-        assert_eq!((f.set_int)(i.c, &dir, 1, &2), FMI2_ERROR);
-        // A file name with '%' and a directory: rejected, and the '%' reaches the logger
-        // escaped for printf.
-        let bad = CString::new("../a%d.csv").unwrap();
-        let wp = vr("contact.wheel_profile");
-        assert_eq!((f.set_str)(i.c, &wp, 1, &bad.as_ptr()), FMI2_ERROR);
-        assert!(i.log.contains("../a%%d.csv"), "{}", i.log.last());
-        // Rejected values were not applied.
+        rejected(
+            &|| (f.set_int)(i.c, &modes, 1, &0),
+            "track.modes.lateral = 0 is outside its range",
+        );
+        rejected(&|| (f.set_int)(i.c, &dir, 1, &2), "track.curve.direction");
+        rejected(&|| (f.set_str)(i.c, &wp, 1, &bad.as_ptr()), "../a%%d.csv");
+        // After the recoveries the defaults initialise.
         assert_eq!((f.enter)(i.c), FMI2_OK);
-        assert_eq!(i.get_real(mu), (FMI2_OK, 0.3));
-        let mut s: Fmi2String = std::ptr::null();
-        assert_eq!((f.get_str)(i.c, &wp, 1, &mut s), FMI2_OK);
-        assert_eq!(CStr::from_ptr(s).to_str().unwrap(), "S1002_wheel.csv");
-        assert_eq!((f.exit)(i.c), FMI2_OK);
+        assert_eq!((f.exit)(i.c), FMI2_OK, "{}", i.log.last());
     }
 }
 
@@ -661,11 +504,15 @@ fn tunable_parameters_in_step_mode() {
     assert_eq!(i.set_real(mu, 0.25), FMI2_OK);
     assert_eq!(i.get_real(mu), (FMI2_OK, 0.25));
     assert_eq!(i.set_real(mf, 100.0), FMI2_OK);
+    let before = i.get_state();
     assert_eq!(
         i.set_real(mu, 1.6),
         FMI2_ERROR,
         "range still checked in step mode"
     );
+    assert_eq!(i.get_real(mu), (FMI2_OK, 0.25), "not applied");
+    assert_eq!(i.probe_state(), "Error");
+    assert_eq!(unsafe { (fmu().set_state)(i.c, before) }, FMI2_OK);
     assert_eq!(i.set_real(vr("traction.torque[2]"), 1.0e4), FMI2_OK);
     assert_eq!(i.get_real(vr("traction.torque[2]")), (FMI2_OK, 1.0e4));
     assert_eq!(i.step(0.01, 0.01), FMI2_OK);
@@ -675,17 +522,20 @@ fn tunable_parameters_in_step_mode() {
 fn do_step_checks_time_and_step() {
     let f = fmu();
     let i = Inst::initialised(Some(0.05));
-    assert_eq!(i.step(0.0, 0.0), FMI2_ERROR);
-    assert_eq!(i.step(0.0, -0.01), FMI2_ERROR);
-    assert_eq!(i.step(0.0, f64::NAN), FMI2_ERROR);
-    assert_eq!(
-        i.step(0.001, 0.01),
-        FMI2_ERROR,
-        "communication point mismatch"
-    );
-    assert!(i.log.contains("does not match"));
-    assert_eq!(i.step(0.0, 0.06), FMI2_ERROR, "past stopTime");
-    assert!(i.log.contains("stopTime"));
+    let s0 = i.get_state();
+    for (cp, h, needle) in [
+        (0.0, 0.0, "communicationStepSize = 0 must be finite and > 0"),
+        (0.0, -0.01, "communicationStepSize = -0.01"),
+        (0.0, f64::NAN, "communicationStepSize = NaN"),
+        (0.001, 0.01, "does not match the FMU time 0"),
+        (0.0, 0.06, "past stopTime = 0.05"),
+    ] {
+        i.log.clear();
+        assert_eq!(i.step(cp, h), FMI2_ERROR, "{needle}");
+        assert!(i.log.contains(needle), "{needle}: {}", i.log.all());
+        assert_eq!(i.probe_state(), "Error", "{needle}");
+        assert_eq!(unsafe { (f.set_state)(i.c, s0) }, FMI2_OK);
+    }
     // 50 accumulated steps of 1 ms reach the stop time within the tolerance.
     let mut t = 0.0;
     for _ in 0..50 {
@@ -849,7 +699,6 @@ fn two_instances_in_threads_match_sequential_runs() {
         let b = s.spawn(run);
         (a.join().unwrap(), b.join().unwrap())
     });
-    let bits = |v: &Vec<f64>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     assert_eq!(bits(&seq1), bits(&seq2));
     assert_eq!(bits(&seq1), bits(&t1));
     assert_eq!(bits(&seq1), bits(&t2));

@@ -2,14 +2,11 @@
 //! inputs, the [`Simulation`], saved FMU states, and the get/set dispatch over the variable
 //! table.
 //!
-//! Error policy (documented deviation-free reading of FMI 2.0 where the standard is silent):
-//! - a call in a state the standard does not allow, a NULL argument, an unknown value
-//!   reference, a wrong type or a rejected value returns `fmi2Error` with a log message and does
-//!   NOT change the instance (nothing was applied), so a careful importer may correct the call;
-//! - a failure of the model itself (building the simulation at `fmi2ExitInitializationMode`,
-//!   an unstable or failed `fmi2DoStep`, a panic) moves the instance to the `Error` state: then
-//!   only get functions, `fmi2GetStatus*`, the FMU-state functions (restoring a state saved
-//!   earlier, as FMI 2.0 section 2.1.3 allows), `fmi2Reset` and `fmi2FreeInstance` are accepted.
+//! Error policy: every `fmi2Error` moves the instance to the `Error` state (see the module
+//! doc of [`crate::fmi2`] for the reasons and the calls allowed there). A refused value (NULL
+//! argument, unknown value reference, wrong type, out of range, fixed parameter in step mode)
+//! is not applied; the values of a multi-element set before it are. The bodies here only log
+//! and return the status; the transition is made by the one wrapper `with_instance`.
 
 use super::state_io::{self, SavedState};
 use super::types::*;
@@ -17,6 +14,7 @@ use super::ModelState;
 use crate::params::Params;
 use crate::simulation::{Outputs, SimError, Simulation};
 use crate::variables::{self, Access, VarType, VariableDef};
+use std::cell::RefCell;
 use std::ffi::{CStr, CString};
 use std::path::PathBuf;
 
@@ -94,6 +92,10 @@ pub struct Instance {
     pub strings: Vec<CString>,
     /// FMU states allocated by this instance and not yet freed.
     pub saved: Vec<*mut SavedState>,
+    /// The last error or fatal message logged (the cause recorded when entering `Error`).
+    pub last_error: RefCell<String>,
+    /// Why the instance entered the `Error` or `Fatal` state (None in the other states).
+    pub error_cause: Option<String>,
 }
 
 impl Instance {
@@ -122,6 +124,8 @@ impl Instance {
             sim_stale: true,
             strings: Vec::new(),
             saved: Vec::new(),
+            last_error: RefCell::new(String::new()),
+            error_cause: None,
         }
     }
 
@@ -135,6 +139,11 @@ impl Instance {
 
     /// Logs a message (errors and fatal always, others when enabled).
     pub fn log(&self, status: Fmi2Status, category: usize, msg: &str) {
+        if status == FMI2_ERROR || status == FMI2_FATAL {
+            let mut last = self.last_error.borrow_mut();
+            last.clear();
+            last.push_str(msg);
+        }
         if self.wants(category) {
             log_raw(self.logger, self.env, &self.name, status, category, msg);
         }
@@ -160,6 +169,7 @@ impl Instance {
         self.sim = None;
         self.sim_stale = true;
         self.strings.clear();
+        self.error_cause = None;
     }
 
     /// Current model time (s): start time plus the simulation's step-count time.
@@ -392,7 +402,6 @@ impl Instance {
         }
         let Some(sim) = self.sim.as_mut() else {
             self.log_error("fmi2DoStep: no simulation (internal error)");
-            self.state = ModelState::Error;
             return FMI2_ERROR;
         };
         match sim.do_step(h) {
@@ -408,7 +417,6 @@ impl Instance {
                     _ => "the step failed",
                 };
                 self.log_error(&format!("fmi2DoStep at t = {now}: {what}: {e}"));
-                self.state = ModelState::Error;
                 FMI2_ERROR
             }
         }
@@ -436,6 +444,14 @@ impl Instance {
         let mode = s
             .model_state()
             .ok_or_else(|| format!("FMU state has an invalid mode {}", s.mode))?;
+        if matches!(
+            mode,
+            ModelState::StartAndEnd | ModelState::StepInProgress | ModelState::Fatal
+        ) {
+            return Err(format!(
+                "FMU state has the mode {mode:?}, which cannot be restored"
+            ));
+        }
         variables::validate_params(&s.params)?;
         if matches!(
             mode,
@@ -452,6 +468,9 @@ impl Instance {
         self.tolerance = s.tolerance;
         self.sim = s.sim.clone();
         self.sim_stale = self.sim.is_none();
+        if mode != ModelState::Error {
+            self.error_cause = None;
+        }
         Ok(())
     }
 

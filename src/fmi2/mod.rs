@@ -1,14 +1,43 @@
 //! The FMI 2.0 Co-Simulation shell: the 34 exported C functions over [`crate::simulation`].
 //!
 //! Design (after the FMI Reference FMUs' `fmi2Functions.c`, our own code): every entry point
-//! 1. checks the instance pointer (NULL -> `fmi2Error`),
+//! 1. checks the instance pointer (NULL -> `fmi2Error`; nothing else can be done or logged),
 //! 2. checks the current state against ONE table of allowed states per call
-//!    ([`allowed_states`]); a call not allowed returns `fmi2Error` and logs why,
-//! 3. runs its body inside `catch_unwind` (a panic becomes `fmi2Error` and the instance goes to
-//!    the `Error` state; `fmi2Instantiate` returns NULL),
-//! 4. logs through the importer's variadic logger with the message already formatted and
+//!    ([`allowed_states`]); a call not allowed returns `fmi2Error` and logs why (in the `Error`
+//!    and `Fatal` states: what went wrong first and how to recover),
+//! 3. runs its body inside `catch_unwind` (a panic becomes `fmi2Error` with a message;
+//!    `fmi2Instantiate` returns NULL and logs),
+//! 4. goes through ONE wrapper for the result ([`with_instance`]): whenever the call returns
+//!    `fmi2Error` the instance enters the `Error` state, `fmi2Fatal` the `Fatal` state,
+//! 5. logs through the importer's variadic logger with the message already formatted and
 //!    escaped for printf (`%` -> `%%`), passed as the format string with no extra arguments;
 //!    only when logging is on for that category, errors always.
+//!
+//! # The Error and Fatal states
+//!
+//! FMI 2.0 (section 2.1.3): `fmi2Error` means "the FMU encountered an error; the simulation
+//! cannot be continued with this FMU instance"; the importer may go back to a state saved
+//! earlier with `fmi2SetFMUstate`, or must call `fmi2Reset` or `fmi2FreeInstance`. The
+//! standard makes no exception for argument errors, and the Reference FMUs do the same (every
+//! `Error` result, an illegal call sequence, a NULL argument, an unknown value reference, a
+//! communication-point mismatch, sets their instance to a terminal state). So here **every**
+//! `fmi2Error` of an instance function, whatever its cause, moves the instance to `Error`
+//! (nothing of a refused value is applied, but the instance is not usable until recovered):
+//! - in `Error` the table allows the get functions, `fmi2GetStatus*`, `fmi2SetDebugLogging`,
+//!   the six FMU-state functions (`fmi2SetFMUstate` to a state saved before the error restores
+//!   that state and its mode), `fmi2Reset` (back to `Instantiated` with default start values)
+//!   and `fmi2FreeInstance`; every other call returns `fmi2Error` and logs the first error and
+//!   both ways to recover. A call that is allowed in `Error` but fails keeps `Error`.
+//! - `Fatal` (a panic in `fmi2Reset`, the recovery path itself, or a panic while handling a
+//!   panic): every call except `fmi2FreeInstance` returns `fmi2Error` with a message.
+//! - A panic in any other entry point is `fmi2Error` and `Error`: all model state of an
+//!   instance is replaced by `fmi2Reset` or `fmi2SetFMUstate`, and instances share nothing,
+//!   so the panic corrupts no other instance and the process goes on.
+//! - `fmi2GetTypesPlatform` and `fmi2GetVersion` only return static strings.
+//!
+//! With the cargo feature `panic-hook` (tests only, off by default) an instance whose
+//! `instanceName` is `panic-in:<function>` panics inside that entry point (see
+//! `tests/fmi_panic.rs`).
 //!
 //! There is no global mutable state: each `fmi2Component` is a `Box<Instance>`; the variable
 //! table and the GUID are immutable `OnceLock`s. Several instances may run in parallel threads.
@@ -37,7 +66,7 @@ pub mod instance;
 pub mod state_io;
 pub mod types;
 
-use instance::{log_raw, Instance, LOG_ERROR, LOG_EVENTS};
+use instance::{log_raw, Instance, LOG_ERROR, LOG_EVENTS, LOG_FATAL};
 use state_io::SavedState;
 pub use types::*;
 
@@ -190,7 +219,86 @@ pub fn allowed_states(call: Call) -> u32 {
     }
 }
 
-/// Runs `body` on the instance behind `c` if `call` is allowed in its state, catching panics.
+/// Test-only hook (cargo feature `panic-hook`): panics inside entry point `fname` when the
+/// instance is named `panic-in:<fname>`.
+#[cfg(feature = "panic-hook")]
+fn test_panic_hook(instance_name: &CStr, fname: &str) {
+    if instance_name.to_bytes().strip_prefix(b"panic-in:") == Some(fname.as_bytes()) {
+        panic!("test panic hook: forced panic in {fname}");
+    }
+}
+
+#[cfg(not(feature = "panic-hook"))]
+#[inline(always)]
+fn test_panic_hook(_instance_name: &CStr, _fname: &str) {}
+
+/// How to leave the Error state (part of every message about it).
+pub const RECOVER: &str = "recover with fmi2Reset (back to Instantiated with default start \
+                           values) or with fmi2SetFMUstate to an FMU state saved before the error";
+
+/// Why `call` is refused in the instance's state.
+fn refusal(inst: &Instance, fname: &str) -> String {
+    let cause = inst.error_cause.as_deref().unwrap_or("unknown");
+    match inst.state {
+        ModelState::Error => format!(
+            "{fname}: not allowed in the Error state, entered after an earlier call returned \
+             fmi2Error ({cause}); {RECOVER}. In the Error state only the get functions, \
+             fmi2GetStatus*, fmi2SetDebugLogging, the FMU-state functions, fmi2Reset and \
+             fmi2FreeInstance are allowed"
+        ),
+        ModelState::Fatal => format!(
+            "{fname}: not allowed: the instance is in the Fatal state ({cause}); only \
+             fmi2FreeInstance is possible"
+        ),
+        s => format!("{fname}: illegal call in state {s:?} (FMI 2.0 state machine)"),
+    }
+}
+
+/// The state transition of a finished call: `fmi2Error` -> `Error` (unless already `Fatal`),
+/// `fmi2Fatal` -> `Fatal`. Logs the transition with the way out.
+fn after_call(inst: &mut Instance, fname: &str, status: Fmi2Status) {
+    let target = match status {
+        FMI2_ERROR => ModelState::Error,
+        FMI2_FATAL => ModelState::Fatal,
+        _ => return,
+    };
+    if inst.state == ModelState::Fatal || inst.state == target {
+        return;
+    }
+    let cause = inst.last_error.borrow().clone();
+    inst.error_cause = Some(if cause.is_empty() {
+        format!("{fname} failed")
+    } else {
+        cause
+    });
+    inst.state = target;
+    if target == ModelState::Error {
+        inst.log_error(&format!(
+            "{fname} returned fmi2Error: the instance is now in the Error state; {RECOVER}"
+        ));
+    } else {
+        inst.log(
+            FMI2_FATAL,
+            LOG_FATAL,
+            &format!(
+                "{fname} returned fmi2Fatal: the instance is in the Fatal state; only \
+                 fmi2FreeInstance is possible"
+            ),
+        );
+    }
+}
+
+/// The text of a panic payload.
+fn panic_text(e: &(dyn std::any::Any + Send)) -> String {
+    e.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| e.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "no message".into())
+}
+
+/// THE wrapper of every entry point with an instance: runs `body` on the instance behind `c`
+/// if `call` is allowed in its state, catches panics, and applies the state transition of the
+/// result ([`after_call`]).
 fn with_instance(
     c: Fmi2Component,
     fname: &str,
@@ -203,30 +311,50 @@ fn with_instance(
     let r = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: a non-NULL fmi2Component is a pointer we returned from fmi2Instantiate.
         let inst = unsafe { &mut *(c as *mut Instance) };
-        if allowed_states(call) & inst.state.bits() == 0 {
-            inst.log_error(&format!(
-                "{fname}: illegal call in state {:?} (FMI 2.0 state machine)",
-                inst.state
-            ));
-            return FMI2_ERROR;
-        }
-        body(inst)
+        test_panic_hook(&inst.name, fname);
+        let s = if allowed_states(call) & inst.state.bits() == 0 {
+            inst.log_error(&refusal(inst, fname));
+            FMI2_ERROR
+        } else {
+            body(inst)
+        };
+        after_call(inst, fname, s);
+        s
     }));
     match r {
         Ok(s) => s,
         Err(e) => {
-            let what = e
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| e.downcast_ref::<String>().cloned())
-                .unwrap_or_default();
-            let _ = catch_unwind(AssertUnwindSafe(|| {
+            let what = panic_text(&*e);
+            // A panic in fmi2Reset means the recovery path itself is broken: Fatal.
+            let status = if call == Call::Reset {
+                FMI2_FATAL
+            } else {
+                FMI2_ERROR
+            };
+            let handled = catch_unwind(AssertUnwindSafe(|| {
                 // SAFETY: as above.
                 let inst = unsafe { &mut *(c as *mut Instance) };
-                inst.state = ModelState::Error;
-                inst.log_error(&format!("{fname}: internal error (panic): {what}"));
+                inst.log(
+                    status,
+                    if status == FMI2_FATAL {
+                        LOG_FATAL
+                    } else {
+                        LOG_ERROR
+                    },
+                    &format!("{fname}: internal error (panic: {what})"),
+                );
+                after_call(inst, fname, status);
             }));
-            FMI2_ERROR
+            if handled.is_err() {
+                // Nothing more can be done safely with this instance.
+                let _ = catch_unwind(AssertUnwindSafe(|| {
+                    // SAFETY: as above.
+                    let inst = unsafe { &mut *(c as *mut Instance) };
+                    inst.state = ModelState::Fatal;
+                }));
+                return FMI2_FATAL;
+            }
+            status
         }
     }
 }
@@ -362,16 +490,18 @@ pub unsafe extern "C" fn fmi2Instantiate(
     _visible: Fmi2Boolean,
     logging_on: Fmi2Boolean,
 ) -> Fmi2Component {
+    if functions.is_null() {
+        return std::ptr::null_mut();
+    }
+    // SAFETY: the importer passes a valid fmi2CallbackFunctions (checked non-NULL).
+    let f = *functions;
+    let name_c = if instance_name.is_null() {
+        CString::from(c"?")
+    } else {
+        CStr::from_ptr(instance_name).to_owned()
+    };
     let r = catch_unwind(AssertUnwindSafe(|| {
-        if functions.is_null() {
-            return std::ptr::null_mut();
-        }
-        let f = *functions;
-        let name_c = if instance_name.is_null() {
-            CString::from(c"?")
-        } else {
-            CStr::from_ptr(instance_name).to_owned()
-        };
+        test_panic_hook(&name_c, "fmi2Instantiate");
         let fail = |msg: &str| {
             log_raw(
                 f.logger,
@@ -435,7 +565,20 @@ pub unsafe extern "C" fn fmi2Instantiate(
         );
         Box::into_raw(Box::new(inst)) as Fmi2Component
     }));
-    r.unwrap_or(std::ptr::null_mut())
+    r.unwrap_or_else(|e| {
+        let what = panic_text(&*e);
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            log_raw(
+                f.logger,
+                f.component_environment,
+                &name_c,
+                FMI2_ERROR,
+                LOG_ERROR,
+                &format!("fmi2Instantiate: internal error (panic: {what}); no instance created"),
+            )
+        }));
+        std::ptr::null_mut()
+    })
 }
 
 #[no_mangle]
@@ -443,10 +586,22 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
     if c.is_null() {
         return;
     }
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: c came from fmi2Instantiate and the importer frees it once.
-        drop(Box::from_raw(c as *mut Instance));
+    // SAFETY: c came from fmi2Instantiate and the importer frees it once.
+    let inst = c as *mut Instance;
+    let hook = catch_unwind(AssertUnwindSafe(|| {
+        test_panic_hook(&(*inst).name, "fmi2FreeInstance");
     }));
+    if let Err(e) = hook {
+        let what = panic_text(&*e);
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            (*inst).log_error(&format!(
+                "fmi2FreeInstance: internal error (panic: {what}); the instance is freed anyway"
+            ))
+        }));
+    }
+    // A panic while dropping cannot be reported (the instance is gone); it must not unwind
+    // into the importer.
+    let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(inst))));
 }
 
 // ------------------------------------------------------------------------------------------
@@ -514,7 +669,6 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Sta
                 FMI2_OK
             }
             Err(e) => {
-                inst.state = ModelState::Error;
                 inst.log_error(&format!("fmi2ExitInitializationMode: {e}"));
                 FMI2_ERROR
             }
