@@ -138,13 +138,16 @@ impl Instance {
     }
 
     /// Logs a message (errors and fatal always, others when enabled).
+    /// Error and fatal messages name parameters by their FMI variable names
+    /// ([`super::names::to_fmi_names`]) and are kept as the last error.
     pub fn log(&self, status: Fmi2Status, category: usize, msg: &str) {
         if status == FMI2_ERROR || status == FMI2_FATAL {
-            let mut last = self.last_error.borrow_mut();
-            last.clear();
-            last.push_str(msg);
-        }
-        if self.wants(category) {
+            let msg = super::names::to_fmi_names(msg);
+            if self.wants(category) {
+                log_raw(self.logger, self.env, &self.name, status, category, &msg);
+            }
+            *self.last_error.borrow_mut() = msg;
+        } else if self.wants(category) {
             log_raw(self.logger, self.env, &self.name, status, category, msg);
         }
     }

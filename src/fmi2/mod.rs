@@ -63,6 +63,7 @@
 #![allow(clippy::missing_safety_doc)]
 
 pub mod instance;
+pub mod names;
 pub mod state_io;
 pub mod types;
 
