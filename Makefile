@@ -3,7 +3,8 @@
 #   make fmu   -> target/fmu/LocoTrackWear.fmu (and regenerates modelDescription/modelDescription.xml)
 #   make run   -> builds the FMU, runs the default case through the C ABI (full default stop
 #                 time), writes results/default_run.csv and plots results/default_run.png
-#   make test  -> cargo test --release --workspace, make fmu, pytest python_tests (in .venv)
+#   make test  -> cargo test --release --workspace, the panic-hook test (feature panic-hook),
+#                 make fmu, pytest python_tests (in .venv)
 #   make xml   -> regenerates modelDescription/modelDescription.xml only
 #   make bench -> cargo bench --bench simulation
 #   make study -> runs the default case through the Rust API and writes results/study/
@@ -72,6 +73,7 @@ test: test-rust test-python
 
 test-rust:
 	$(CARGO) test --release --workspace --no-fail-fast
+	$(CARGO) test --release --features panic-hook --test fmi_panic
 
 # pytest exit code 5 = "no tests collected": treated as a failure here (the suite must run).
 test-python: fmu venv

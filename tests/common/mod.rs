@@ -284,6 +284,7 @@ pub struct Inst {
     pub c: Fmi2Component,
     pub log: Box<Log>,
     pub _cb: Box<Fmi2CallbackFunctions>,
+    pub name: String,
 }
 
 impl Default for Inst {
@@ -314,7 +315,12 @@ impl Inst {
             )
         };
         assert!(!c.is_null(), "fmi2Instantiate failed: {}", log.last());
-        Self { c, log, _cb: cb }
+        Self {
+            c,
+            log,
+            _cb: cb,
+            name: name.to_string_lossy().into_owned(),
+        }
     }
 
     pub fn initialised(stop: Option<f64>) -> Self {
@@ -374,7 +380,13 @@ impl Inst {
     /// `Fatal` (it returns the reported state name, e.g. "Error", "Fatal", "StepComplete").
     pub fn probe_state(&self) -> String {
         self.log.clear();
-        assert_eq!(unsafe { (fmu().cancel)(self.c) }, FMI2_ERROR);
+        // (fmi2Terminate for an instance armed to panic in fmi2CancelStep: fmi_panic.rs.)
+        let probe = if self.name == "panic-in:fmi2CancelStep" {
+            fmu().terminate
+        } else {
+            fmu().cancel
+        };
+        assert_eq!(unsafe { probe(self.c) }, FMI2_ERROR, "{}", self.log.all());
         let m = self.log.all();
         if m.contains("not allowed in the Error state") {
             "Error".into()
