@@ -207,17 +207,6 @@ fn random_string(r: &mut Rng) -> Vec<u8> {
     }
 }
 
-/// Re-signs a serialized state after editing its header (fixes the checksum).
-fn fix_checksum(b: &mut [u8]) {
-    let g = u16::from_le_bytes([b[12], b[13]]) as usize;
-    let header_end = 22 + g;
-    let h = state_io::fnv1a_64(
-        state_io::fnv1a_64(state_io::FNV_OFFSET, &b[..header_end]),
-        &b[header_end + 8..],
-    );
-    b[header_end..header_end + 8].copy_from_slice(&h.to_le_bytes());
-}
-
 /// One live FMU-state pointer of the fuzzed instance and the mode it restores.
 struct Saved {
     p: Fmi2FmuState,

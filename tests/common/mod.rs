@@ -435,3 +435,17 @@ impl Drop for Inst {
         unsafe { (fmu().free)(self.c) };
     }
 }
+
+/// Re-signs a serialized state after editing its header (fixes the checksum).
+pub fn fix_checksum(b: &mut [u8]) {
+    let g = u16::from_le_bytes([b[12], b[13]]) as usize;
+    let header_end = 22 + g;
+    let h = locotrackwear::fmi2::state_io::fnv1a_64(
+        locotrackwear::fmi2::state_io::fnv1a_64(
+            locotrackwear::fmi2::state_io::FNV_OFFSET,
+            &b[..header_end],
+        ),
+        &b[header_end + 8..],
+    );
+    b[header_end..header_end + 8].copy_from_slice(&h.to_le_bytes());
+}
