@@ -187,7 +187,8 @@ fn error_state_allows_exactly_the_table_and_stays() {
         assert!(!i.log.contains("not allowed in the Error state"), "{what}");
         assert_eq!(i.probe_state(), "Error", "{what}");
     }
-    let refused: Vec<(&str, Box<dyn Fn() -> Fmi2Status>)> = unsafe {
+    type Refused<'a> = (&'a str, Box<dyn Fn() -> Fmi2Status + 'a>);
+    let refused: Vec<Refused> = unsafe {
         vec![
             (
                 "fmi2SetupExperiment",

@@ -357,7 +357,7 @@ impl Fuzz {
                 Init => "fmi2ExitInitializationMode",
                 StepComplete => "fmi2DoStep",
                 Terminated => "fmi2Reset",
-                Error => *self.r.pick(&["fmi2Reset", "fmi2SetFMUstate"]),
+                Error => ["fmi2Reset", "fmi2SetFMUstate"][self.r.below(2)],
             }
         } else {
             loop {
