@@ -313,6 +313,7 @@ fn with_instance(
         // SAFETY: a non-NULL fmi2Component is a pointer we returned from fmi2Instantiate.
         let inst = unsafe { &mut *(c as *mut Instance) };
         test_panic_hook(&inst.name, fname);
+        inst.last_error.borrow_mut().clear();
         let s = if allowed_states(call) & inst.state.bits() == 0 {
             inst.log_error(&refusal(inst, fname));
             FMI2_ERROR
@@ -1283,8 +1284,54 @@ mod tests {
             (Call::Terminate, false),
             (Call::ExitInitializationMode, false),
             (Call::SetupExperiment, false),
+            (Call::EnterInitializationMode, false),
+            (Call::SetDebugLogging, true),
+            (Call::GetStatus, true),
+            (Call::GetFmuState, true),
+            (Call::SetFmuState, true),
+            (Call::FreeFmuState, true),
+            (Call::SerializedFmuStateSize, true),
+            (Call::SerializeFmuState, true),
+            (Call::DeSerializeFmuState, true),
+            (Call::CancelStep, false),
+            (Call::SetRealInputDerivatives, false),
         ] {
             assert_eq!(allowed_states(call) & e != 0, ok, "{call:?}");
+        }
+    }
+
+    #[test]
+    fn fatal_state_allows_no_call_with_an_instance() {
+        use Call::*;
+        for call in [
+            SetDebugLogging,
+            FreeInstance,
+            SetupExperiment,
+            EnterInitializationMode,
+            ExitInitializationMode,
+            Terminate,
+            Reset,
+            Get,
+            Set,
+            GetFmuState,
+            SetFmuState,
+            FreeFmuState,
+            SerializedFmuStateSize,
+            SerializeFmuState,
+            DeSerializeFmuState,
+            GetDirectionalDerivative,
+            SetRealInputDerivatives,
+            GetRealOutputDerivatives,
+            DoStep,
+            CancelStep,
+            GetStatus,
+        ] {
+            // (fmi2FreeInstance does not consult the table: it is always possible.)
+            assert_eq!(
+                allowed_states(call) & ModelState::Fatal.bits(),
+                0,
+                "{call:?}"
+            );
         }
     }
 }
