@@ -162,7 +162,9 @@ fn every_dotted_name_in_a_source_literal_is_a_variable() {
     let mut bad = Vec::new();
     let mut checked = std::collections::BTreeSet::new();
     let mut mapped = std::collections::BTreeMap::new();
-    for f in &files {
+    // the mapping's own unit tests feed it Rust field paths on purpose
+    let mapping = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/fmi2/names.rs");
+    for f in files.iter().filter(|f| **f != mapping) {
         let src = std::fs::read_to_string(f).unwrap();
         for (line, lit) in string_literals(&src) {
             for (a, b) in dotted_names(&lit) {
@@ -210,22 +212,19 @@ fn every_dotted_name_in_a_source_literal_is_a_variable() {
         "names that are not FMI variables:\n{}",
         bad.join("\n")
     );
-    // The scan sees the parameter validation of the model modules (not just the table).
+    // The scan sees the parameter validation of the model modules (not just the table), and
+    // those name the variables themselves (the FMI layer's mapping is only a safety net).
     for n in [
-        "track.window_length",
-        "track.modes_lateral",
+        "track.window.length",
+        "track.modes.lateral",
         "wear.fine_grid",
         "track.nu_r",
     ] {
         assert!(checked.contains(n), "{n} not found by the scan");
     }
-    assert_eq!(
-        mapped.get("track.window_length"),
-        Some(&"track.window.length")
-    );
-    assert_eq!(
-        mapped.get("track.modes_lateral"),
-        Some(&"track.modes.lateral")
+    assert!(
+        mapped.is_empty(),
+        "source messages with Rust field paths: {mapped:?}"
     );
     // Every mapped message text names the variable.
     assert_eq!(

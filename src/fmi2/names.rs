@@ -1,9 +1,9 @@
 //! FMI variable names in messages.
 //!
-//! Some model modules name a parameter in their messages by its Rust field path
-//! (`track.window_length`, `track.modes_lateral`) where the FMI variable is
-//! `track.window.length`, `track.modes.lateral`. Every error message that reaches the importer
-//! goes through [`to_fmi_names`], which replaces each dotted name that is not a variable but
+//! The model modules name parameters in their messages by their FMI names; as a safety net for
+//! a message that uses a Rust field path instead (`track.window_length` for the variable
+//! `track.window.length`), every error message that reaches the importer goes through
+//! [`to_fmi_names`], which replaces each dotted name that is not a variable but
 //! equals exactly one variable up to `.` versus `_` by that variable's name. Names that already
 //! are variables, group patterns such as `track.layout.*` and other words are left alone.
 //! `tests/message_names.rs` checks every dotted name in a string literal of `src/` against the

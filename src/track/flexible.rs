@@ -1371,7 +1371,7 @@ fn validate(p: &TrackParams) -> Result<(), String> {
         ("track.e_b", p.e_b),
         ("track.h_b", p.h_b),
         ("track.e_f", p.e_f),
-        ("track.window_length", p.window_length),
+        ("track.window.length", p.window_length),
     ];
     for (name, v) in pos {
         if !(v > 0.0 && v.is_finite()) {
@@ -1411,14 +1411,14 @@ fn validate(p: &TrackParams) -> Result<(), String> {
     }
     if p.window_length < 6.0 * p.l_s {
         return Err(format!(
-            "track.window_length = {} m must be at least 6 sleeper spacings",
+            "track.window.length = {} m must be at least 6 sleeper spacings",
             p.window_length
         ));
     }
     for (name, n) in [
-        ("track.modes_lateral", p.modes_lateral),
-        ("track.modes_vertical", p.modes_vertical),
-        ("track.modes_torsion", p.modes_torsion),
+        ("track.modes.lateral", p.modes_lateral),
+        ("track.modes.vertical", p.modes_vertical),
+        ("track.modes.torsion", p.modes_torsion),
     ] {
         if n == 0 || n > MAX_MODES {
             return Err(format!("{name} = {n} must lie in 1..={MAX_MODES}"));
