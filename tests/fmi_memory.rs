@@ -89,8 +89,17 @@ fn memory_child_entry() {
             let init = rss_kb();
             let mut line = format!("rss_kb base={base} instantiated={inst} initialised={init}");
             let mut done = 0;
+            // step and read every Real output into one reused buffer (`Inst::run` keeps all
+            // outputs, 10 kB per step, which would be the test's memory, not the FMU's)
+            let outs = common::real_outputs();
+            let mut buf = vec![0.0; outs.len()];
             for m in marks {
-                i.run(done as f64 * H, H, m - done);
+                for k in done..m {
+                    assert_eq!(i.step(k as f64 * H, H), FMI2_OK, "{}", i.log.last());
+                    let s =
+                        unsafe { (f.get_real)(i.c, outs.as_ptr(), outs.len(), buf.as_mut_ptr()) };
+                    assert_eq!(s, FMI2_OK);
+                }
                 done = m;
                 line += &format!(" steps{m}={}", rss_kb());
             }
