@@ -73,6 +73,16 @@ pub fn max_sliding_mean(x: &[f64], window: usize) -> f64 {
     best / w as f64
 }
 
+/// Place on the 1 mm wear output grid (m, s_w) and value of the largest wear depth
+/// (`(WEAR_GRID_START, 0)` without wear).
+pub fn wear_depth_peak(depth: &[f64]) -> (f64, f64) {
+    let (k, d) = depth.iter().enumerate().fold(
+        (0, 0.0),
+        |(kb, db), (k, &d)| if d > db { (k, d) } else { (kb, db) },
+    );
+    (WEAR_GRID_START + k as f64 * 1e-3, d)
+}
+
 /// Scales every section of the layout by `f` (quick checks of the study cases).
 pub fn scale_layout(l: &mut LayoutParams, f: f64) {
     for x in [
@@ -147,13 +157,7 @@ pub fn run_metrics(
     for (i, wm) in m.wheels.iter_mut().enumerate() {
         let wh = &o.wheelset[i / 2].wheel[i % 2];
         wm.wear_area = wh.wear_area;
-        let (k, d) =
-            wh.wear_depth.iter().enumerate().fold(
-                (0, 0.0),
-                |(kb, db), (k, &d)| if d > db { (k, d) } else { (kb, db) },
-            );
-        wm.wear_depth_max = d;
-        wm.wear_depth_place = WEAR_GRID_START + k as f64 * 1e-3;
+        (wm.wear_depth_place, wm.wear_depth_max) = wear_depth_peak(&wh.wear_depth);
         wm.qp_2m_max = max_sliding_mean(&qp[i], window);
     }
     m.wall_s = t0.elapsed().as_secs_f64();
@@ -189,7 +193,7 @@ impl Row {
     }
 }
 
-const WHEEL_NAMES: [&str; 8] = [
+pub const WHEEL_NAMES: [&str; 8] = [
     "ws1 L", "ws1 R", "ws2 L", "ws2 R", "ws3 L", "ws3 R", "ws4 L", "ws4 R",
 ];
 
