@@ -2,7 +2,10 @@
 #
 #   make fmu   -> target/fmu/LocoTrackWear.fmu (and regenerates modelDescription/modelDescription.xml)
 #   make run   -> builds the FMU, runs the default case through the C ABI (full default stop
-#                 time), writes results/default_run.csv and plots results/default_run.png
+#                 time) with a progress bar, prints the per-wheel summary and writes
+#                 results/default_run/ (summary.csv/.json, timeseries.csv, wear_depth.csv,
+#                 worn_profiles.csv) and its plots (wear_depth.png, leading_wheelset.png).
+#                 RUN_ARGS="--stop-time 5 --set vehicle.speed=22.2 ..."; RUN_DIR=results/x
 #   make test  -> cargo test --release --workspace, make fmu, pytest python_tests (in .venv)
 #   make xml   -> regenerates modelDescription/modelDescription.xml only
 #   make bench -> cargo bench --bench simulation
@@ -22,6 +25,7 @@ VENV    := .venv
 VPY     := $(VENV)/bin/python
 FMU     := target/fmu/LocoTrackWear.fmu
 RUN_ARGS ?=
+RUN_DIR  ?= results/default_run
 
 .PHONY: all fmu xml run study cases accuracy test test-rust test-python venv bench clean
 
@@ -34,8 +38,8 @@ xml:
 	$(CARGO) run --release -p fmu_build -- xml
 
 run: fmu venv
-	$(CARGO) run --release -p fmu_build -- run --out results/default_run.csv $(RUN_ARGS)
-	$(VPY) python_tests/plot_results.py results/default_run.csv results/default_run.png
+	$(CARGO) run --release -p fmu_build -- run --out-dir $(RUN_DIR) $(RUN_ARGS)
+	$(VPY) python_tests/plot_results.py $(RUN_DIR)
 
 study:
 	$(CARGO) run --release -p fmu_build -- study --out results/study $(STUDY_ARGS)

@@ -20,19 +20,40 @@
 //!
 //! Options: `--only ID[,ID...]` (default: all), `--length-scale F` (every layout section
 //! scaled by `F`, for quick checks; 1 for the study), `--out DIR` (default `results/cases`),
-//! `--list` (print the ids and exit).
+//! `--jobs N` (cases run concurrently, one simulation per thread; default: the number of
+//! cores), `--set NAME=VALUE` (repeatable: a parameter applied to every case after the case's
+//! own, checked like `fmu_build run --set`), `--progress-every S` (plain progress lines when
+//! stdout is not a terminal, default 10 s), `--list` (print the ids and exit).
+//!
+//! Parallel runs: `N` worker threads take the next case from the list until none is left; a
+//! case that fails (a parameter rejected by the checks, an unstable step, even a panic) is
+//! reported on stderr and in `failed.csv` and the others go on; the command exits non-zero
+//! at the end when any failed. `summary.csv` holds the rows of the finished cases in the
+//! order of the case list and is rewritten after every case, so a long study keeps what it
+//! has. Progress: an indicatif bar over the simulated time of all selected cases (finished
+//! plus the running ones), with the cases done, failed and running and the time left.
+//!
+//! Q/P is signed (Q of the wheel on the rail towards the field side, the flange climbing
+//! direction, is positive), as in `fmu_build run`.
 
 use crate::accuracy::{max_sliding_mean, scale_layout};
+use crate::run::{apply_settings, parse_setting, Setting};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use locotrackwear::params::Params;
 use locotrackwear::ride::{sperling_index, RideDirection};
 use locotrackwear::simulation::Simulation;
 use std::fmt::Write as _;
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
 
 /// One case: its id and parameters.
-struct Case {
-    id: String,
-    params: Params,
+#[derive(Debug, Clone)]
+pub struct Case {
+    pub id: String,
+    pub params: Params,
 }
 
 /// Every case of the spec (see the module doc).
@@ -88,21 +109,38 @@ const HEADER: &str = "case,radius_m,superelevation_m,speed_kmh,track,strategy,le
 max_qp,max_qp_2m,max_unloading,max_q_kN,max_floor_acc_z,max_floor_acc_y,sperling_z,\
 sperling_y,wear_area_total_m2,max_wear_depth_m,max_wear_wheel,wall_s,rtf";
 
-/// Runs one case; returns its summary row.
-fn run_case(case: &Case, length_scale: f64, resources: &Path) -> Result<String, String> {
+/// Communication step of the study cases (s).
+const STEP: f64 = 1e-3;
+
+/// The parameters a case runs with: its own, the layout scaled, then `sets`; checked.
+fn case_params(case: &Case, length_scale: f64, sets: &[Setting]) -> Result<Params, String> {
     let mut p = case.params.clone();
     scale_layout(&mut p.layout, length_scale);
+    apply_settings(sets, &mut p)?;
     locotrackwear::variables::validate_params(&p)?;
+    Ok(p)
+}
+
+/// Number of communication steps of a case.
+fn case_steps(p: &Params) -> u64 {
+    (p.layout.total_length() / p.vehicle.speed / STEP).floor() as u64
+}
+
+/// Runs one case with parameters `p` (from [`case_params`]); returns its summary row.
+/// `done` counts the communication steps taken (for the progress display).
+fn run_case(id: &str, p: Params, resources: &Path, done: &AtomicU64) -> Result<String, String> {
     let length = p.layout.total_length();
     let speed = p.vehicle.speed;
     let t0 = std::time::Instant::now();
-    let mut sim = Simulation::new(p.clone(), resources).map_err(|e| format!("{}: {e}", case.id))?;
-    let n = (length / speed / 1e-3).floor() as usize;
+    let mut sim = Simulation::new(p.clone(), resources).map_err(|e| e.to_string())?;
+    let n = case_steps(&p) as usize;
     let mut qp_wheel: Vec<Vec<f64>> = (0..8).map(|_| Vec::with_capacity(n)).collect();
     let (mut max_qp, mut max_un, mut max_q): (f64, f64, f64) = (0.0, 0.0, 0.0);
     let (mut acc_z, mut acc_y) = (Vec::with_capacity(n), Vec::with_capacity(n));
-    for _ in 0..n {
-        sim.do_step(1e-3).map_err(|e| format!("{}: {e}", case.id))?;
+    for k in 0..n {
+        sim.do_step(STEP)
+            .map_err(|e| format!("t = {:.3} s: {e}", sim.time()))?;
+        done.store(k as u64 + 1, Ordering::Relaxed);
         let o = sim.outputs();
         // after the 10 m irregularity fade-in
         if o.vehicle_position < 10.0 {
@@ -111,7 +149,7 @@ fn run_case(case: &Case, length_scale: f64, resources: &Path) -> Result<String, 
         for (w, ws) in o.wheelset.iter().enumerate() {
             max_un = max_un.max(ws.unloading_ratio);
             for (s, wh) in ws.wheel.iter().enumerate() {
-                let qp = wh.derailment_coefficient.abs();
+                let qp = wh.derailment_coefficient;
                 max_qp = max_qp.max(qp);
                 max_q = max_q.max(wh.q.abs());
                 qp_wheel[2 * w + s].push(qp);
@@ -121,14 +159,14 @@ fn run_case(case: &Case, length_scale: f64, resources: &Path) -> Result<String, 
         acc_y.push(o.carbody_floor_acc_y[0]);
     }
     let wall = t0.elapsed().as_secs_f64();
-    let window = (2.0 / (speed * 1e-3)).round() as usize;
+    let window = (2.0 / (speed * STEP)).round() as usize;
     let max_qp_2m = qp_wheel
         .iter()
         .map(|q| max_sliding_mean(q, window))
         .fold(f64::NAN, f64::max);
     let amax = |a: &[f64]| a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let sperling =
-        |a: &[f64], d| sperling_index(a, 1e-3, d).map_or(String::new(), |w| format!("{w:.4}"));
+        |a: &[f64], d| sperling_index(a, STEP, d).map_or(String::new(), |w| format!("{w:.4}"));
     let o = sim.outputs();
     let mut area = 0.0;
     let (mut depth, mut depth_wheel) = (0.0, String::new());
@@ -141,10 +179,10 @@ fn run_case(case: &Case, length_scale: f64, resources: &Path) -> Result<String, 
             }
         }
     }
-    let sim_time = n as f64 * 1e-3;
+    let sim_time = n as f64 * STEP;
     Ok(format!(
         "{},{},{},{:.1},{},{},{:.1},{:.5},{:.5},{:.5},{:.3},{:.4},{:.4},{},{},{:.6e},{:.6e},{},{:.1},{:.3}",
-        case.id,
+        id,
         p.layout.radius,
         p.layout.superelevation,
         speed * 3.6,
@@ -167,12 +205,196 @@ fn run_case(case: &Case, length_scale: f64, resources: &Path) -> Result<String, 
     ))
 }
 
+/// Outcome of one case: its summary row or its error.
+pub type CaseResult = Result<String, String>;
+
+/// Progress display of a parallel study: a bar over the simulated steps of all cases.
+struct StudyProgress {
+    bar: Option<ProgressBar>,
+    every: Duration,
+    last: Instant,
+    total: u64,
+}
+
+impl StudyProgress {
+    fn new(total: u64, every: f64, terminal: bool) -> Self {
+        let bar = terminal.then(|| {
+            let b = ProgressBar::with_draw_target(Some(total.max(1)), ProgressDrawTarget::stdout());
+            b.set_style(
+                ProgressStyle::with_template(
+                    "{spinner} [{bar:32.cyan/blue}] {percent:>3}% {msg} | left {eta}",
+                )
+                .expect("valid template")
+                .progress_chars("=> "),
+            );
+            b
+        });
+        Self {
+            bar,
+            every: Duration::from_secs_f64(every),
+            last: Instant::now(),
+            total,
+        }
+    }
+
+    fn update(&mut self, steps: u64, text: &str, start: Instant) {
+        match &self.bar {
+            Some(b) => {
+                b.set_position(steps);
+                b.set_message(text.to_string());
+            }
+            None => {
+                if self.last.elapsed() >= self.every {
+                    self.last = Instant::now();
+                    let wall = start.elapsed().as_secs_f64();
+                    let f = steps as f64 / self.total.max(1) as f64;
+                    let left = if f > 0.0 {
+                        wall * (1.0 - f) / f
+                    } else {
+                        f64::NAN
+                    };
+                    println!("cases: {:.1} % | {text} | left {left:.0} s", 100.0 * f);
+                }
+            }
+        }
+    }
+
+    /// Prints a line (a finished or failed case) without breaking the bar.
+    fn println(&self, line: &str) {
+        match &self.bar {
+            Some(b) => b.println(line),
+            None => println!("{line}"),
+        }
+    }
+
+    fn finish(&self) {
+        if let Some(b) = &self.bar {
+            b.finish_and_clear();
+        }
+    }
+}
+
+/// Runs `selected` on `jobs` threads (one simulation per thread), each case with the layout
+/// scaled by `scale` and `sets` applied; calls `on_done(index, result)` from the calling thread
+/// as cases finish. A failing or panicking case gives an `Err` and the others go on.
+pub fn run_parallel(
+    selected: &[Case],
+    scale: f64,
+    sets: &[Setting],
+    resources: &Path,
+    jobs: usize,
+    progress_every: f64,
+    mut on_done: impl FnMut(usize, &CaseResult),
+) -> Vec<CaseResult> {
+    let params: Vec<Result<Params, String>> = selected
+        .iter()
+        .map(|c| case_params(c, scale, sets))
+        .collect();
+    let steps: Vec<u64> = params
+        .iter()
+        .map(|p| p.as_ref().map_or(0, case_steps))
+        .collect();
+    let total: u64 = steps.iter().sum();
+    let done: Vec<AtomicU64> = selected.iter().map(|_| AtomicU64::new(0)).collect();
+    let next = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<CaseResult>>> = Mutex::new(vec![None; selected.len()]);
+    let (tx, rx) = std::sync::mpsc::channel::<usize>();
+    let jobs = jobs.clamp(1, selected.len().max(1));
+    let start = Instant::now();
+    let terminal = std::io::stdout().is_terminal();
+    let mut progress = StudyProgress::new(total, progress_every, terminal);
+    std::thread::scope(|scope| {
+        for _ in 0..jobs {
+            let tx = tx.clone();
+            let (next, results, done, params) = (&next, &results, &done, &params);
+            scope.spawn(move || loop {
+                let i = next.fetch_add(1, Ordering::SeqCst);
+                if i >= selected.len() {
+                    break;
+                }
+                let id = &selected[i].id;
+                let r = match &params[i] {
+                    Err(e) => Err(e.clone()),
+                    Ok(p) => {
+                        let p = p.clone();
+                        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                            run_case(id, p, resources, &done[i])
+                        }))
+                        .unwrap_or_else(|e| {
+                            let msg = e
+                                .downcast_ref::<String>()
+                                .cloned()
+                                .or_else(|| e.downcast_ref::<&str>().map(|s| s.to_string()))
+                                .unwrap_or_else(|| "unknown panic".into());
+                            Err(format!("panicked: {msg}"))
+                        })
+                    }
+                };
+                results.lock().unwrap()[i] = Some(r);
+                let _ = tx.send(i);
+            });
+        }
+        drop(tx);
+        let mut finished = 0;
+        let mut failed = 0;
+        loop {
+            match rx.recv_timeout(Duration::from_millis(200)) {
+                Ok(i) => {
+                    finished += 1;
+                    let r = results.lock().unwrap()[i].clone().expect("stored");
+                    match &r {
+                        Ok(row) => progress.println(row),
+                        Err(e) => {
+                            failed += 1;
+                            progress.println(&format!("cases: {} FAILED: {e}", selected[i].id));
+                        }
+                    }
+                    on_done(i, &r);
+                }
+                Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {}
+                Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => break,
+            }
+            let sim: u64 = (0..selected.len())
+                .map(|i| {
+                    if results.lock().unwrap()[i].is_some() {
+                        steps[i]
+                    } else {
+                        done[i].load(Ordering::Relaxed)
+                    }
+                })
+                .sum();
+            let running: Vec<&str> = (0..selected.len())
+                .filter(|&i| {
+                    done[i].load(Ordering::Relaxed) > 0 && results.lock().unwrap()[i].is_none()
+                })
+                .map(|i| selected[i].id.as_str())
+                .collect();
+            let text = format!(
+                "{finished}/{} cases done, {failed} failed, {jobs} jobs | running: {}",
+                selected.len(),
+                running.join(" ")
+            );
+            progress.update(sim, &text, start);
+        }
+    });
+    progress.finish();
+    results
+        .into_inner()
+        .unwrap()
+        .into_iter()
+        .map(|r| r.expect("every case ran"))
+        .collect()
+}
+
 /// Runs the cases selected by `args`; `resources` is the profile directory.
 pub fn cases(args: &[String], resources: &Path) -> Result<(), String> {
     let mut only: Option<Vec<String>> = None;
     let mut scale: f64 = 1.0;
     let mut out = PathBuf::from("results/cases");
     let mut list = false;
+    let mut jobs = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let mut sets = Vec::new();
+    let mut progress_every: f64 = 10.0;
     let mut i = 0;
     let value = |i: usize| crate::option_value(args, i);
     while i < args.len() {
@@ -191,6 +413,26 @@ pub fn cases(args: &[String], resources: &Path) -> Result<(), String> {
                 out = PathBuf::from(value(i)?);
                 i += 1;
             }
+            "--jobs" => {
+                jobs = value(i)?.parse().map_err(|e| format!("--jobs: {e}"))?;
+                if jobs == 0 {
+                    return Err("cases: --jobs must be >= 1".into());
+                }
+                i += 1;
+            }
+            "--set" => {
+                sets.push(parse_setting(value(i)?)?);
+                i += 1;
+            }
+            "--progress-every" => {
+                progress_every = value(i)?
+                    .parse()
+                    .map_err(|e| format!("--progress-every: {e}"))?;
+                if !(progress_every.is_finite() && progress_every > 0.0) {
+                    return Err("cases: --progress-every must be > 0".into());
+                }
+                i += 1;
+            }
             "--list" => list = true,
             other => return Err(format!("cases: unknown option {other}")),
         }
@@ -206,8 +448,8 @@ pub fn cases(args: &[String], resources: &Path) -> Result<(), String> {
         }
         return Ok(());
     }
-    let selected: Vec<&Case> = match &only {
-        None => all.iter().collect(),
+    let selected: Vec<Case> = match &only {
+        None => all,
         Some(ids) => {
             let mut v = Vec::new();
             for id in ids {
@@ -215,24 +457,101 @@ pub fn cases(args: &[String], resources: &Path) -> Result<(), String> {
                     .iter()
                     .find(|c| &c.id == id)
                     .ok_or_else(|| format!("cases: unknown case {id} (see --list)"))?;
-                v.push(c);
+                v.push(c.clone());
             }
             v
         }
     };
-    std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let mut summary = String::from(HEADER);
-    summary.push('\n');
+    run_study(
+        &selected,
+        scale,
+        &sets,
+        resources,
+        jobs,
+        progress_every,
+        &out,
+    )
+}
+
+/// Runs `selected` in parallel and writes `summary.csv` (rows in case order, rewritten after
+/// every finished case) and, when a case failed, `failed.csv`; `Err` when any case failed.
+pub fn run_study(
+    selected: &[Case],
+    scale: f64,
+    sets: &[Setting],
+    resources: &Path,
+    jobs: usize,
+    progress_every: f64,
+    out: &Path,
+) -> Result<(), String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let path = out.join("summary.csv");
-    for c in selected {
-        let row = run_case(c, scale, resources)?;
-        println!("{row}");
-        let _ = writeln!(summary, "{row}");
-        // written after every case, so a long study keeps what it has
-        std::fs::write(&path, &summary).map_err(|e| format!("{}: {e}", path.display()))?;
+    let failed_path = out.join("failed.csv");
+    let _ = std::fs::remove_file(&failed_path);
+    let mut rows: Vec<Option<String>> = vec![None; selected.len()];
+    let mut write_err = None;
+    let t0 = Instant::now();
+    let results = run_parallel(
+        selected,
+        scale,
+        sets,
+        resources,
+        jobs,
+        progress_every,
+        |i, r| {
+            if let Ok(row) = r {
+                rows[i] = Some(row.clone());
+                let mut summary = String::from(HEADER);
+                summary.push('\n');
+                for row in rows.iter().flatten() {
+                    let _ = writeln!(summary, "{row}");
+                }
+                if let Err(e) = std::fs::write(&path, &summary) {
+                    write_err = Some(format!("{}: {e}", path.display()));
+                }
+            }
+        },
+    );
+    if let Some(e) = write_err {
+        return Err(e);
     }
-    eprintln!("cases: wrote {}", path.display());
-    Ok(())
+    let failed: Vec<(usize, &String)> = results
+        .iter()
+        .enumerate()
+        .filter_map(|(i, r)| r.as_ref().err().map(|e| (i, e)))
+        .collect();
+    if rows.iter().all(Option::is_none) {
+        // no case finished: the header only (no stale rows of an earlier study)
+        std::fs::write(&path, format!("{HEADER}\n"))
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    eprintln!(
+        "cases: {} of {} cases finished in {:.0} s wall on {} jobs; wrote {}",
+        selected.len() - failed.len(),
+        selected.len(),
+        t0.elapsed().as_secs_f64(),
+        jobs.clamp(1, selected.len().max(1)),
+        path.display()
+    );
+    if failed.is_empty() {
+        return Ok(());
+    }
+    let mut text = String::from("case,error\n");
+    for (i, e) in &failed {
+        let _ = writeln!(text, "{},\"{}\"", selected[*i].id, e.replace('"', "'"));
+    }
+    std::fs::write(&failed_path, text).map_err(|e| format!("{}: {e}", failed_path.display()))?;
+    Err(format!(
+        "cases: {} of {} cases failed ({}; see {})",
+        failed.len(),
+        selected.len(),
+        failed
+            .iter()
+            .map(|(i, _)| selected[*i].id.as_str())
+            .collect::<Vec<_>>()
+            .join(", "),
+        failed_path.display()
+    ))
 }
 
 #[cfg(test)]
@@ -299,5 +618,69 @@ mod tests {
         std::fs::remove_dir_all(&dir).ok();
         assert!(cases(&["--only".into(), "nope".into()], &res).is_err());
         assert!(cases(&["--bogus".into()], &res).is_err());
+    }
+
+    /// The threaded runner on shortened cases: every good case gives a finite row (in case
+    /// order, whatever order the threads finish in), the bad one is reported in `failed.csv`
+    /// and the error, and does not stop the others.
+    #[test]
+    fn parallel_cases_report_a_failing_case_without_stopping_the_others() {
+        let dir = std::env::temp_dir().join(format!("ltw_cases_par_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let res = Path::new(env!("CARGO_MANIFEST_DIR")).join("resources");
+        let all = all_cases();
+        let pick = |id: &str| all.iter().find(|c| c.id == id).unwrap().clone();
+        let mut bad = pick("c2-R4000-rigid-fixed");
+        bad.id = "bad-mass".into();
+        bad.params.vehicle.m_c = -1.0;
+        let selected = vec![
+            pick("c1-R300-rigid-fixed"),
+            bad,
+            pick("c2-R1000-rigid-fixed"),
+        ];
+        let e = run_study(&selected, 0.03, &[], &res, 2, 1.0, &dir).unwrap_err();
+        assert!(
+            e.contains("1 of 3 cases failed") && e.contains("bad-mass"),
+            "{e}"
+        );
+        let failed = std::fs::read_to_string(dir.join("failed.csv")).unwrap();
+        assert!(
+            failed.lines().nth(1).unwrap().starts_with("bad-mass,"),
+            "{failed}"
+        );
+        assert!(failed.contains("vehicle.m_c"), "{failed}");
+        let text = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines.len(), 3, "{text}");
+        let head: Vec<&str> = lines[0].split(',').collect();
+        assert_eq!(head.len(), HEADER.split(',').count());
+        let ids: Vec<&str> = lines[1..]
+            .iter()
+            .map(|l| l.split(',').next().unwrap())
+            .collect();
+        assert_eq!(ids, ["c1-R300-rigid-fixed", "c2-R1000-rigid-fixed"]);
+        for l in &lines[1..] {
+            let row: Vec<&str> = l.split(',').collect();
+            assert_eq!(row.len(), head.len());
+            for name in [
+                "length_m",
+                "max_qp",
+                "max_qp_2m",
+                "max_unloading",
+                "max_q_kN",
+                "wear_area_total_m2",
+                "wall_s",
+                "rtf",
+            ] {
+                let v: f64 = row[head.iter().position(|h| *h == name).unwrap()]
+                    .parse()
+                    .unwrap();
+                assert!(v.is_finite() && v > 0.0, "{name} = {v} in {l}");
+            }
+        }
+        // a bad --set for every case is an error before anything runs
+        assert!(cases(&["--set".into(), "vehicle.m_c=-1".into()], &res).is_err());
+        assert!(cases(&["--jobs".into(), "0".into()], &res).is_err());
+        std::fs::remove_dir_all(&dir).ok();
     }
 }

@@ -30,8 +30,9 @@
 //! parameters set, the layout sections, the profile zones and the per-wheel rows).
 //!
 //! Summary per wheel: wear area, max wear depth and its place `s_w` on the profile (tread or
-//! flange), max |Q/P| (instantaneous and the max 2 m sliding mean over distance, EN 14363
-//! style, [`max_sliding_mean`]), max unloading ratio `(P0 - P) / P0` (`P0` the static wheel
+//! flange), max Q/P (signed: Q towards the field side, i.e. flange climbing, is positive;
+//! instantaneous and the max 2 m sliding mean over distance, EN 14363 style,
+//! [`max_sliding_mean`]; 0 when Q/P never is positive), max unloading ratio `(P0 - P) / P0` (`P0` the static wheel
 //! load, half the wheelset's load at t = 0), P min/max and max |Q|; for the leading wheelset
 //! max |rail lateral displacement|, max gauge widening and max |rail roll|. Every sample of the
 //! run is evaluated (1 per communication step, including the 10 m irregularity fade-in).
@@ -305,7 +306,7 @@ pub fn parse_run_opts(args: &[String]) -> Result<RunOpts, String> {
     if !(o.step > 0.0 && o.step.is_finite() && o.every > 0) {
         return Err("--step must be > 0, --every >= 1".into());
     }
-    if !(o.progress_every > 0.0) {
+    if !(o.progress_every.is_finite() && o.progress_every > 0.0) {
         return Err("--progress-every must be > 0".into());
     }
     let mut p = Params::default();
@@ -486,7 +487,7 @@ fn depth_on_grid(depth: &[f64], s: f64) -> f64 {
 
 /// The metrics collected over the run.
 struct Collector {
-    /// |Q/P| per wheel, one sample per communication step.
+    /// Q/P per wheel, one sample per communication step.
     qp: Vec<Vec<f64>>,
     wheels: Vec<WheelMetrics>,
     unloading: Vec<f64>,
@@ -553,8 +554,9 @@ impl Collector {
             m.p_min = m.p_min.min(p);
             m.p_max = m.p_max.max(p);
             m.q_max = m.q_max.max(q.abs());
-            m.qp_max = m.qp_max.max(qp.abs());
-            self.qp[i].push(qp.abs());
+            // signed: Q towards the field side (flange climbing) is positive
+            m.qp_max = m.qp_max.max(qp);
+            self.qp[i].push(qp);
             if self.p0[i] > 0.0 {
                 self.unloading[i] = self.unloading[i].max((self.p0[i] - p) / self.p0[i]);
             }
