@@ -222,7 +222,7 @@ impl StudyProgress {
             let b = ProgressBar::with_draw_target(Some(total.max(1)), ProgressDrawTarget::stdout());
             b.set_style(
                 ProgressStyle::with_template(
-                    "{spinner} [{bar:32.cyan/blue}] {percent:>3}% {msg} | left {eta}",
+                    "[{bar:20.cyan/blue}] {percent:>3}% left {eta} {wide_msg}",
                 )
                 .expect("valid template")
                 .progress_chars("=> "),

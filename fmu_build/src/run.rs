@@ -587,7 +587,7 @@ impl Progress {
                 ProgressDrawTarget::stdout(),
             );
             b.set_style(
-                ProgressStyle::with_template("{spinner} [{bar:32.cyan/blue}] {msg} | left {eta}")
+                ProgressStyle::with_template("[{bar:24.cyan/blue}] {msg} left {eta}")
                     .expect("valid template")
                     .progress_chars("=> "),
             );
@@ -618,8 +618,15 @@ impl Progress {
     fn update(&mut self, pos: f64, t: f64) {
         match &self.bar {
             Some(b) => {
+                // short enough for an 80-column terminal
+                let wall = self.start.elapsed().as_secs_f64();
                 b.set_position((pos.max(0.0) * 100.0) as u64);
-                b.set_message(self.text(pos, t));
+                b.set_message(format!(
+                    "{pos:.1}/{:.1} m {t:.1}/{:.1} s {:.2}x RT",
+                    self.distance,
+                    self.stop,
+                    t / wall.max(1e-9)
+                ));
             }
             None => {
                 if self.last.elapsed() >= self.every {
@@ -778,6 +785,8 @@ fn simulate(o: &RunOpts, stop: f64, unpacked: &Path, dir: &Path) -> Result<Summa
             let mut sv = vec![0.0; svr.len()];
             let mut pos = 0.0;
             let t0 = Instant::now();
+            // real-time factor and time left from the stepping loop on (not the initialisation)
+            progress.start = t0;
             let mut line = String::new();
             for k in 0..=n_steps {
                 let t = (k as f64 * o.step).min(stop);
