@@ -1,4 +1,5 @@
-//! Sperling ride index against closed forms for on-bin sinusoids (no spectral leakage).
+//! Sperling ride index against closed forms for on-bin sinusoids (no spectral leakage); the
+//! whole record of any length is analysed.
 
 use locotrackwear::ride::{sperling_index, RideDirection};
 
@@ -81,17 +82,23 @@ fn doubling_amplitude_scales_by_two_to_three_tenths() {
 }
 
 #[test]
-fn mean_is_removed_and_record_truncated_to_power_of_two() {
+fn mean_is_removed_and_the_whole_record_analysed() {
     let base = sines(N, &[(0.3, 2.0, 0.0)]);
     let w0 = sperling_index(&base, DT, RideDirection::Vertical).unwrap();
     // Constant offset: removed with the mean.
     let offset: Vec<f64> = base.iter().map(|a| a + 9.81).collect();
     let w1 = sperling_index(&offset, DT, RideDirection::Vertical).unwrap();
     assert_rel(w1, w0, 1e-9);
-    // 1000 extra samples: only the first 4096 are analysed.
-    let longer = sines(N + 1000, &[(0.3, 2.0, 0.0)]);
+    // 1024 extra samples (25 s, not a power of two): the whole record is analysed; 2 Hz is
+    // on bin 50 of it, so the closed form holds again.
+    let longer = sines(N + 1024, &[(0.3, 2.0, 0.0)]);
     let w2 = sperling_index(&longer, DT, RideDirection::Vertical).unwrap();
     assert_rel(w2, w0, 1e-9);
+    // 1000 extra samples of a different signal change the index (they used to be ignored).
+    let mut changed = base.clone();
+    changed.extend(sines(1000, &[(3.0, 10.0, 0.0)]));
+    let w3 = sperling_index(&changed, DT, RideDirection::Vertical).unwrap();
+    assert!(w3 > 1.1 * w0, "{w3} vs {w0}");
 }
 
 #[test]
