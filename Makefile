@@ -14,7 +14,9 @@
 #   make accuracy -> the wheel/rail coupling's accuracy table (schemes and steps against the
 #                 explicit coupling at 1.25e-5 s; results/accuracy/table.md)
 #   make cases -> runs the spec's study cases (Tables 3/4, R300 with a 200 m arc, tangent
-#                 sweep) and writes results/cases/summary.csv (hours: 48 runs)
+#                 sweep) in parallel (one per core; CASES_ARGS="--jobs N") with a progress
+#                 bar and writes results/cases/summary.csv (hours: 48 runs); failed.csv
+#                 lists a case that failed (the others go on)
 #
 # The Python virtual environment .venv (fmpy, numpy, scipy, matplotlib, pytest; pinned in
 # python_tests/requirements.txt) is created on demand; it is used only by tests and plots.

@@ -122,7 +122,8 @@ pub struct RunOpts {
 }
 
 impl RunOpts {
-    /// The stop time: `--stop-time` or the layout length over the speed.
+    /// The stop time: `--stop-time` or the parametric layout's length over the speed (a
+    /// layout table's length is known only with the FMU's resources, see [`run`]).
     pub fn stop_time(&self) -> f64 {
         self.stop_time
             .unwrap_or_else(|| self.params.layout.total_length() / self.params.vehicle.speed)
@@ -694,22 +695,33 @@ pub fn run(args: &[String]) -> Result<(), String> {
 
 /// Runs the FMU and writes every result file into `dir` (created).
 fn run_into(o: &RunOpts, dir: &Path) -> Result<Summary, String> {
-    let stop = o.stop_time();
     // unpacked per run (parallel runs do not share a folder), removed at the end
     let unpacked = dir.join(".fmu");
     capi::unpack(&o.fmu, &unpacked)?;
-    let r = simulate(o, stop, &unpacked, dir);
+    let r = simulate(o, &unpacked, dir);
     let _ = fs::remove_dir_all(&unpacked);
     r
 }
 
-fn simulate(o: &RunOpts, stop: f64, unpacked: &Path, dir: &Path) -> Result<Summary, String> {
+fn simulate(o: &RunOpts, unpacked: &Path, dir: &Path) -> Result<Summary, String> {
     let resources = unpacked.join("resources");
     let wheel_path = resources.join(&o.params.contact.wheel_profile);
     let wheel = WheelProfile::from_csv_file(&wheel_path)
         .map_err(|e| format!("wheel profile {}: {e}", wheel_path.display()))?;
     let sections = sections(&o.params, &resources)?;
     let layout_length = sections.last().map_or(0.0, |s| s.end_m);
+    // default stop time: the whole layout (of a layout table too)
+    let stop = match o.stop_time {
+        Some(t) => t,
+        None if !o.params.layout.table.is_empty() => {
+            let start = sections.first().map_or(0.0, |s| s.start_m);
+            (layout_length - start) / o.params.vehicle.speed
+        }
+        None => o.stop_time(),
+    };
+    if !(stop > 0.0 && stop.is_finite()) {
+        return Err(format!("stop time {stop} s: the layout has no length"));
+    }
     let fmu = Fmu::load(&unpacked.join("binaries/linux64/LocoTrackWear.so"))?;
 
     let series = selected_outputs(&o.outputs);
@@ -1287,11 +1299,13 @@ mod tests {
         assert_eq!(j["settings"][0][0], "track.flexible");
         assert_eq!(j["wheels"].as_array().unwrap().len(), 8);
         for w in j["wheels"].as_array().unwrap() {
-            for k in ["wear_area", "qp_max", "qp_2m_max", "unloading_max", "p_min"] {
+            for k in ["wear_area", "qp_max", "unloading_max", "p_min"] {
                 let v = w[k].as_f64().unwrap_or_else(|| panic!("{k}: {}", w[k]));
                 assert!(v.is_finite() && v >= 0.0, "{k} = {v}");
             }
-            assert!(w["qp_2m_max"].as_f64() <= w["qp_max"].as_f64());
+            // signed Q/P: the 2 m mean may be negative (Q towards the gauge side)
+            let qp2 = w["qp_2m_max"].as_f64().unwrap();
+            assert!(qp2.is_finite() && qp2 <= w["qp_max"].as_f64().unwrap());
         }
         assert!(j["wall_s"].as_f64().unwrap() > 0.0);
         assert!(j["real_time_factor"].as_f64().unwrap().is_finite());
