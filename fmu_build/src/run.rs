@@ -274,7 +274,10 @@ pub fn parse_run_opts(args: &[String]) -> Result<RunOpts, String> {
             "--stop-time" => o.stop_time = Some(num(val()?)?),
             "--step" => o.step = num(val()?)?,
             "--every" => o.every = val()?.parse().map_err(|e| format!("--every: {e}"))?,
-            "--out-dir" | "--out" => o.out_dir = PathBuf::from(val()?),
+            "--out-dir" => o.out_dir = PathBuf::from(val()?),
+            "--out" => {
+                return Err("--out CSV was replaced by --out-dir DIR (a results folder)".into())
+            }
             "--set" => o.sets.push(parse_setting(val()?)?),
             "--outputs" => {
                 let pats: Vec<String> = val()?
@@ -998,12 +1001,15 @@ pub fn summary_table(s: &Summary) -> String {
     let mut t = String::new();
     let _ = writeln!(
         t,
-        "\nLocoTrackWear run: {:.2} s simulated, {:.1} m at {:.1} km/h ({} setting{})",
+        "\nLocoTrackWear run: {:.2} s simulated, {:.1} m at {:.1} km/h, {}",
         s.stop_time_s,
         s.distance_m,
         s.speed_m_s * 3.6,
-        s.settings.len(),
-        if s.settings.len() == 1 { "" } else { "s" }
+        if s.settings.is_empty() {
+            "default parameters".to_string()
+        } else {
+            "default parameters except:".to_string()
+        }
     );
     for (n, v) in &s.settings {
         let _ = writeln!(t, "  --set {n}={v}");
@@ -1079,6 +1085,7 @@ mod tests {
         assert!(err(&["--step", "-1"]).contains("--step"));
         assert!(err(&["--bogus"]).contains("unknown option --bogus"));
         assert!(err(&["--stop-time"]).contains("needs a value"));
+        assert!(err(&["--out", "a.csv"]).contains("--out-dir"));
     }
 
     #[test]
