@@ -161,7 +161,8 @@ fn edit_distance(a: &str, b: &str) -> usize {
     row[b.len()]
 }
 
-/// Up to three parameter names within an edit distance of 3 of `name`, closest first.
+/// The parameter names closest to `name` (edit distance at most 3; up to three of the
+/// smallest distance found).
 fn nearest_parameters(name: &str) -> Vec<&'static str> {
     let mut v: Vec<(usize, &'static str)> = variables::table()
         .iter()
@@ -170,7 +171,12 @@ fn nearest_parameters(name: &str) -> Vec<&'static str> {
         .filter(|(d, _)| *d <= 3)
         .collect();
     v.sort();
-    v.into_iter().take(3).map(|(_, n)| n).collect()
+    let best = v.first().map_or(0, |x| x.0);
+    v.into_iter()
+        .take_while(|x| x.0 == best)
+        .take(3)
+        .map(|(_, n)| n)
+        .collect()
 }
 
 /// Parses and checks one `NAME=VALUE` against the variable table.
@@ -678,8 +684,10 @@ pub fn run(args: &[String]) -> Result<(), String> {
     match result {
         Ok(summary) => {
             if o.out_dir.exists() {
-                fs::remove_dir_all(&o.out_dir)
-                    .map_err(|e| format!("{}: {e}", o.out_dir.display()))?;
+                if let Err(e) = fs::remove_dir_all(&o.out_dir) {
+                    let _ = fs::remove_dir_all(&tmp);
+                    return Err(format!("{}: {e}", o.out_dir.display()));
+                }
             }
             fs::rename(&tmp, &o.out_dir).map_err(|e| {
                 let _ = fs::remove_dir_all(&tmp);
@@ -1118,7 +1126,7 @@ mod tests {
     fn set_rejects_unknown_names_with_a_suggestion() {
         let e = err(&["--set", "vehicle.sped=5"]);
         assert!(e.contains("unknown parameter vehicle.sped"), "{e}");
-        assert!(e.contains("did you mean vehicle.speed"), "{e}");
+        assert!(e.ends_with("(did you mean vehicle.speed?)"), "{e}");
         let e = err(&["--set", "nothing.like.this=1"]);
         assert!(e.contains("unknown parameter nothing.like.this"), "{e}");
         let e = err(&["--set", "wheelset[1].y=1"]);
