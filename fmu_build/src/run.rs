@@ -1004,6 +1004,15 @@ fn write_results(
     write("worn_profiles.csv", &wp)
 }
 
+/// A wear quantity for the table: 4 decimals, or 3 significant digits below 0.01 (short runs).
+fn fmt_small(x: f64) -> String {
+    if x == 0.0 || x.abs() >= 0.01 {
+        format!("{x:.4}")
+    } else {
+        format!("{x:.2e}")
+    }
+}
+
 /// The summary table printed at the end of a run.
 pub fn summary_table(s: &Summary) -> String {
     let mut t = String::new();
@@ -1031,10 +1040,10 @@ pub fn summary_table(s: &Summary) -> String {
         let m = &w.metrics;
         let _ = writeln!(
             t,
-            "{:<9} {:>10.4} {:>10.3} {:>7.1} {:<6} {:>8.3} {:>9.3} {:>10.3}",
+            "{:<9} {:>10} {:>10} {:>7.1} {:<6} {:>8.3} {:>9.3} {:>10.3}",
             w.wheel,
-            m.wear_area * 1e6,
-            m.wear_depth_max * 1e6,
+            fmt_small(m.wear_area * 1e6),
+            fmt_small(m.wear_depth_max * 1e6),
             m.wear_depth_place * 1e3,
             w.wear_depth_zone,
             m.qp_max,
