@@ -678,6 +678,17 @@ mod tests {
                 assert!(v.is_finite() && v > 0.0, "{name} = {v} in {l}");
             }
         }
+        // the same case alone on one thread gives the same row (no state shared between the
+        // threads), up to the wall time and real-time factor
+        let alone = dir.join("alone");
+        run_study(&selected[2..], 0.03, &[], &res, 1, 1.0, &alone).unwrap();
+        let text1 = std::fs::read_to_string(alone.join("summary.csv")).unwrap();
+        let strip = |l: &str| -> Vec<String> {
+            let mut v: Vec<String> = l.split(',').map(String::from).collect();
+            v.truncate(v.len() - 2);
+            v
+        };
+        assert_eq!(strip(text1.lines().nth(1).unwrap()), strip(lines[2]));
         // a bad --set for every case is an error before anything runs
         assert!(cases(&["--set".into(), "vehicle.m_c=-1".into()], &res).is_err());
         assert!(cases(&["--jobs".into(), "0".into()], &res).is_err());
