@@ -810,6 +810,9 @@ fn simulate(o: &RunOpts, unpacked: &Path, dir: &Path) -> Result<Summary, String>
             let t0 = Instant::now();
             // real-time factor and time left from the stepping loop on (not the initialisation)
             progress.start = t0;
+            if let Some(b) = &progress.bar {
+                b.reset_eta();
+            }
             let mut line = String::new();
             for k in 0..=n_steps {
                 let t = (k as f64 * o.step).min(stop);
