@@ -1286,6 +1286,13 @@ mod tests {
             "0.1",
             "--set",
             "track.flexible=false",
+            "--set",
+            "vehicle.speed=20",
+            // fmi2SetInteger and fmi2SetString (the default rail, set explicitly)
+            "--set",
+            "wear.update_strategy=0",
+            "--set",
+            "contact.rail_profile=UIC60_rail.csv",
             "--out-dir",
             out.to_str().unwrap(),
         ]);
@@ -1334,6 +1341,10 @@ mod tests {
             let qp2 = w["qp_2m_max"].as_f64().unwrap();
             assert!(qp2.is_finite() && qp2 <= w["qp_max"].as_f64().unwrap());
         }
+        // the FMU applied the settings (fmi2SetBoolean, fmi2SetReal): no gauge widening on
+        // rigid track, the car body at 20 m/s x 0.1 s
+        assert_eq!(j["ws1_gauge_widening_max_m"].as_f64(), Some(0.0));
+        assert!((j["distance_m"].as_f64().unwrap() - 2.0).abs() < 1e-9);
         assert!(j["wall_s"].as_f64().unwrap() > 0.0);
         assert!(j["real_time_factor"].as_f64().unwrap().is_finite());
         assert_eq!(j["sections"].as_array().unwrap().len(), 5);
@@ -1341,6 +1352,17 @@ mod tests {
         let ts = fs::read_to_string(out.join("timeseries.csv")).unwrap();
         assert_eq!(ts.lines().count(), 1 + 11);
         assert!(ts.starts_with("time,vehicle.position,"));
+        let last: Vec<f64> = ts
+            .lines()
+            .last()
+            .unwrap()
+            .split(',')
+            .map(|v| v.parse().unwrap())
+            .collect();
+        assert!(
+            (last[0] - 0.1).abs() < 1e-9 && (last[1] - 2.0).abs() < 1e-6,
+            "{last:?}"
+        );
         // wear depth: the 116-point grid, 8 wheels
         let wd = fs::read_to_string(out.join("wear_depth.csv")).unwrap();
         assert_eq!(wd.lines().count(), 1 + WEAR_GRID_POINTS);
