@@ -6,7 +6,8 @@
 #                 results/default_run/ (summary.csv/.json, timeseries.csv, wear_depth.csv,
 #                 worn_profiles.csv) and its plots (wear_depth.png, leading_wheelset.png).
 #                 RUN_ARGS="--stop-time 5 --set vehicle.speed=22.2 ..."; RUN_DIR=results/x
-#   make test  -> cargo test --release --workspace, make fmu, pytest python_tests (in .venv)
+#   make test  -> cargo test --release --workspace, the panic-hook test (feature panic-hook),
+#                 make fmu, pytest python_tests (in .venv)
 #   make xml   -> regenerates modelDescription/modelDescription.xml only
 #   make bench -> cargo bench --bench simulation
 #   make study -> runs the default case through the Rust API and writes results/study/
@@ -78,6 +79,7 @@ test: test-rust test-python
 
 test-rust:
 	$(CARGO) test --release --workspace --no-fail-fast
+	$(CARGO) test --release --features panic-hook --test fmi_panic
 
 # pytest exit code 5 = "no tests collected": treated as a failure here (the suite must run).
 test-python: fmu venv
