@@ -77,6 +77,10 @@ pub const DEFAULT_OUTPUTS: &[&str] = &[
     "wheelset[?].*.wear_number",
     "wheelset[?].*.wear_area",
     "wheelset[?].*.wear_depth_max",
+    "wheelset[?].*.flange_thickness",
+    "wheelset[?].*.flange_height",
+    "wheelset[?].*.flange_slope",
+    "wheelset[?].equivalent_conicity",
 ];
 
 /// Slope `dr/ds` from which on the wheel profile counts as flange (1:2, a contact angle of
@@ -381,6 +385,22 @@ pub struct WheelSummary {
     /// `tread` or `flange`: the zone of the max wear depth.
     pub wear_depth_zone: String,
     pub unloading_max: f64,
+    /// Maintenance indicators (EN 15313) of the current profile at the start and the end (m):
+    /// flange thickness Sd, flange height Sh, flange slope qR.
+    pub sd_start: f64,
+    pub sd: f64,
+    pub sh_start: f64,
+    pub sh: f64,
+    pub qr_start: f64,
+    pub qr: f64,
+}
+
+/// Equivalent conicity (EN 15302, 3 mm) of a wheelset's current pair at the start and the end.
+#[derive(Debug, Clone, Serialize)]
+pub struct Conicity {
+    pub wheelset: usize,
+    pub start: f64,
+    pub end: f64,
 }
 
 /// A layout section for the plots: name, start and end along the track (m).
@@ -415,6 +435,7 @@ pub struct Summary {
     pub ws1_rail_lateral_max_m: f64,
     pub ws1_gauge_widening_max_m: f64,
     pub ws1_rail_roll_max_rad: f64,
+    pub conicity: Vec<Conicity>,
     pub sections: Vec<Section>,
     pub zones: Zones,
 }
@@ -526,6 +547,23 @@ fn step_vrs() -> Result<Vec<u32>, String> {
         "wheelset[1].gauge_widening",
     ] {
         v.push(vr(q)?);
+    }
+    Ok(v)
+}
+
+/// Value references of the maintenance indicators: per wheel Sd, Sh, qR (24), then the
+/// equivalent conicity of the 4 wheelsets.
+fn maintenance_vrs() -> Result<Vec<u32>, String> {
+    let mut v = Vec::new();
+    for w in 1..=4 {
+        for s in ["left", "right"] {
+            for q in ["flange_thickness", "flange_height", "flange_slope"] {
+                v.push(vr(&format!("wheelset[{w}].{s}.{q}"))?);
+            }
+        }
+    }
+    for w in 1..=4 {
+        v.push(vr(&format!("wheelset[{w}].equivalent_conicity"))?);
     }
     Ok(v)
 }
@@ -743,6 +781,8 @@ fn simulate(o: &RunOpts, unpacked: &Path, dir: &Path) -> Result<Summary, String>
     let real_vr: Vec<u32> = series_real.iter().map(|v| v.value_reference).collect();
     let int_vr: Vec<u32> = series_int.iter().map(|v| v.value_reference).collect();
     let svr = step_vrs()?;
+    let mvr = maintenance_vrs()?;
+    let (mut maint0, mut maint1) = (vec![0.0; mvr.len()], vec![0.0; mvr.len()]);
     let pos_vr = vr("vehicle.position")?;
 
     let callbacks = capi::callbacks();
@@ -794,6 +834,10 @@ fn simulate(o: &RunOpts, unpacked: &Path, dir: &Path) -> Result<Summary, String>
             )?;
             check((fmu.enter)(c), "fmi2EnterInitializationMode")?;
             check((fmu.exit)(c), "fmi2ExitInitializationMode")?;
+            check(
+                (fmu.get_real)(c, mvr.as_ptr(), mvr.len(), maint0.as_mut_ptr()),
+                "fmi2GetReal",
+            )?;
             let path = dir.join("timeseries.csv");
             let f = fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
             let mut w = BufWriter::new(f);
@@ -865,6 +909,10 @@ fn simulate(o: &RunOpts, unpacked: &Path, dir: &Path) -> Result<Summary, String>
                 let a = vr(&format!("wheelset[{ws}].{side}.wear_area"))?;
                 check((fmu.get_real)(c, &a, 1, &mut area[i]), "fmi2GetReal")?;
             }
+            check(
+                (fmu.get_real)(c, mvr.as_ptr(), mvr.len(), maint1.as_mut_ptr()),
+                "fmi2GetReal",
+            )?;
             check((fmu.terminate)(c), "fmi2Terminate")
         })();
         (fmu.free)(c);
@@ -888,6 +936,12 @@ fn simulate(o: &RunOpts, unpacked: &Path, dir: &Path) -> Result<Summary, String>
             wear_depth_zone: if place >= root { "flange" } else { "tread" }.into(),
             unloading_max: col.unloading[i],
             metrics: m,
+            sd_start: maint0[3 * i],
+            sd: maint1[3 * i],
+            sh_start: maint0[3 * i + 1],
+            sh: maint1[3 * i + 1],
+            qr_start: maint0[3 * i + 2],
+            qr: maint1[3 * i + 2],
         });
     }
     let summary = Summary {
@@ -907,6 +961,13 @@ fn simulate(o: &RunOpts, unpacked: &Path, dir: &Path) -> Result<Summary, String>
         ws1_rail_lateral_max_m: col.rail_lat,
         ws1_gauge_widening_max_m: col.gauge,
         ws1_rail_roll_max_rad: col.roll,
+        conicity: (0..4)
+            .map(|w| Conicity {
+                wheelset: w + 1,
+                start: maint0[24 + w],
+                end: maint1[24 + w],
+            })
+            .collect(),
         sections,
         zones: Zones {
             wheel_profile: o.params.contact.wheel_profile.clone(),
@@ -929,7 +990,8 @@ fn value_text(v: &Value) -> String {
 }
 
 const SUMMARY_HEADER: &str = "wheel,wear_area_mm2,max_wear_depth_um,max_wear_depth_s_w_mm,\
-max_wear_depth_zone,max_qp,max_qp_2m,max_unloading,p_min_kN,p_max_kN,max_q_kN";
+max_wear_depth_zone,max_qp,max_qp_2m,max_unloading,p_min_kN,p_max_kN,max_q_kN,sd_mm,sh_mm,qr_mm,\
+sd_change_mm,equivalent_conicity";
 
 fn write_results(
     dir: &Path,
@@ -942,11 +1004,11 @@ fn write_results(
         fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))
     };
     let mut csv = format!("{SUMMARY_HEADER}\n");
-    for w in &s.wheels {
+    for (i, w) in s.wheels.iter().enumerate() {
         let m = &w.metrics;
         let _ = writeln!(
             csv,
-            "{},{:.6},{:.4},{:.1},{},{:.5},{:.5},{:.5},{:.3},{:.3},{:.3}",
+            "{},{:.6},{:.4},{:.1},{},{:.5},{:.5},{:.5},{:.3},{:.3},{:.3},{:.4},{:.4},{:.4},{:.5},{:.5}",
             w.wheel,
             m.wear_area * 1e6,
             m.wear_depth_max * 1e6,
@@ -957,7 +1019,12 @@ fn write_results(
             w.unloading_max,
             m.p_min * 1e-3,
             m.p_max * 1e-3,
-            m.q_max * 1e-3
+            m.q_max * 1e-3,
+            w.sd * 1e3,
+            w.sh * 1e3,
+            w.qr * 1e3,
+            (w.sd - w.sd_start) * 1e3,
+            s.conicity[i / 2].end
         );
     }
     write("summary.csv", &csv)?;
@@ -1054,6 +1121,38 @@ pub fn summary_table(s: &Summary) -> String {
             w.unloading_max
         );
     }
+    let _ = writeln!(
+        t,
+        "maintenance indicators (EN 15313 of the current profile, start -> end):"
+    );
+    let _ = writeln!(
+        t,
+        "{:<9} {:>18} {:>18} {:>18}",
+        "wheel", "Sd mm", "Sh mm", "qR mm"
+    );
+    for w in &s.wheels {
+        let _ = writeln!(
+            t,
+            "{:<9} {:>8.3} -> {:>6.3} {:>8.3} -> {:>6.3} {:>8.3} -> {:>6.3}",
+            w.wheel,
+            w.sd_start * 1e3,
+            w.sd * 1e3,
+            w.sh_start * 1e3,
+            w.sh * 1e3,
+            w.qr_start * 1e3,
+            w.qr * 1e3
+        );
+    }
+    let con: Vec<String> = s
+        .conicity
+        .iter()
+        .map(|c| format!("ws{} {:.4} -> {:.4}", c.wheelset, c.start, c.end))
+        .collect();
+    let _ = writeln!(
+        t,
+        "equivalent conicity (EN 15302, 3 mm): {}",
+        con.join(", ")
+    );
     let _ = writeln!(
         t,
         "leading wheelset: max |rail lateral| {:.3} mm, max gauge widening {:.3} mm, max |rail roll| {:.3} mrad",
@@ -1340,6 +1439,19 @@ mod tests {
             // signed Q/P: the 2 m mean may be negative (Q towards the gauge side)
             let qp2 = w["qp_2m_max"].as_f64().unwrap();
             assert!(qp2.is_finite() && qp2 <= w["qp_max"].as_f64().unwrap());
+        }
+        // maintenance indicators of the new S1002 (no profile update in 0.1 s): EN 13715
+        // nominal Sd 32.5, Sh 28, qR 10.8 mm; the conicity of the new pair on UIC60 1:40
+        for w in j["wheels"].as_array().unwrap() {
+            let mm = |k: &str| w[k].as_f64().unwrap() * 1e3;
+            assert!((mm("sd") - 32.5).abs() < 0.3, "Sd {}", mm("sd"));
+            assert!((mm("sh") - 28.0).abs() < 0.3, "Sh {}", mm("sh"));
+            assert!((mm("qr") - 10.8).abs() < 0.5, "qR {}", mm("qr"));
+            assert_eq!(mm("sd"), mm("sd_start"));
+        }
+        for c in j["conicity"].as_array().unwrap() {
+            let e = c["end"].as_f64().unwrap();
+            assert!(e > 0.0 && e < 1.0, "conicity {e}");
         }
         // the FMU applied the settings (fmi2SetBoolean, fmi2SetReal): no gauge widening on
         // rigid track, the car body at 20 m/s x 0.1 s
