@@ -16,7 +16,9 @@
 //! the 2 m sliding mean of EN 14363), maximum unloading ratio, maximum lateral wheel force Q,
 //! maximum car body floor accelerations and the Sperling indices (floor above bogie 1; empty
 //! when the record is shorter than the index needs), the total wear area of all wheels, the
-//! largest wear depth and its wheel, the wall time and the real-time factor.
+//! largest wear depth and its wheel, the maintenance indicators of the final profiles (the
+//! smallest flange thickness Sd and flange slope qR of any wheel, the largest equivalent
+//! conicity of any wheelset), the wall time and the real-time factor.
 //!
 //! Options: `--only ID[,ID...]` (default: all), `--length-scale F` (every layout section
 //! scaled by `F`, for quick checks; 1 for the study), `--out DIR` (default `results/cases`),
@@ -107,7 +109,8 @@ fn all_cases() -> Vec<Case> {
 
 const HEADER: &str = "case,radius_m,superelevation_m,speed_kmh,track,strategy,length_m,\
 max_qp,max_qp_2m,max_unloading,max_q_kN,max_floor_acc_z,max_floor_acc_y,sperling_z,\
-sperling_y,wear_area_total_m2,max_wear_depth_m,max_wear_wheel,wall_s,rtf";
+sperling_y,wear_area_total_m2,max_wear_depth_m,max_wear_wheel,min_sd_mm,min_qr_mm,\
+max_conicity,wall_s,rtf";
 
 /// Communication step of the study cases (s).
 const STEP: f64 = 1e-3;
@@ -179,9 +182,23 @@ fn run_case(id: &str, p: Params, resources: &Path, done: &AtomicU64) -> Result<S
             }
         }
     }
+    // maintenance indicators of the final profiles: the thinnest flange, the smallest qR,
+    // the largest equivalent conicity
+    let wheels = || o.wheelset.iter().flat_map(|ws| ws.wheel.iter());
+    let min_sd = wheels()
+        .map(|w| w.flange_thickness)
+        .fold(f64::INFINITY, f64::min);
+    let min_qr = wheels()
+        .map(|w| w.flange_slope)
+        .fold(f64::INFINITY, f64::min);
+    let max_con = o
+        .wheelset
+        .iter()
+        .map(|ws| ws.equivalent_conicity)
+        .fold(f64::NEG_INFINITY, f64::max);
     let sim_time = n as f64 * STEP;
     Ok(format!(
-        "{},{},{},{:.1},{},{},{:.1},{:.5},{:.5},{:.5},{:.3},{:.4},{:.4},{},{},{:.6e},{:.6e},{},{:.1},{:.3}",
+        "{},{},{},{:.1},{},{},{:.1},{:.5},{:.5},{:.5},{:.3},{:.4},{:.4},{},{},{:.6e},{:.6e},{},{:.4},{:.4},{:.5},{:.1},{:.3}",
         id,
         p.layout.radius,
         p.layout.superelevation,
@@ -200,6 +217,9 @@ fn run_case(id: &str, p: Params, resources: &Path, done: &AtomicU64) -> Result<S
         area,
         depth,
         depth_wheel,
+        min_sd * 1e3,
+        min_qr * 1e3,
+        max_con,
         wall,
         sim_time / wall.max(1e-9)
     ))
@@ -669,6 +689,9 @@ mod tests {
                 "max_unloading",
                 "max_q_kN",
                 "wear_area_total_m2",
+                "min_sd_mm",
+                "min_qr_mm",
+                "max_conicity",
                 "wall_s",
                 "rtf",
             ] {
