@@ -2,7 +2,10 @@
 #
 #   make fmu   -> target/fmu/LocoTrackWear.fmu (and regenerates modelDescription/modelDescription.xml)
 #   make run   -> builds the FMU, runs the default case through the C ABI (full default stop
-#                 time), writes results/default_run.csv and plots results/default_run.png
+#                 time) with a progress bar, prints the per-wheel summary and writes
+#                 results/default_run/ (summary.csv/.json, timeseries.csv, wear_depth.csv,
+#                 worn_profiles.csv) and its plots (wear_depth.png, leading_wheelset.png).
+#                 RUN_ARGS="--stop-time 5 --set vehicle.speed=22.2 ..."; RUN_DIR=results/x
 #   make test  -> cargo test --release --workspace, the panic-hook test (feature panic-hook),
 #                 make fmu, pytest python_tests (in .venv)
 #   make xml   -> regenerates modelDescription/modelDescription.xml only
@@ -12,7 +15,9 @@
 #   make accuracy -> the wheel/rail coupling's accuracy table (schemes and steps against the
 #                 explicit coupling at 1.25e-5 s; results/accuracy/table.md)
 #   make cases -> runs the spec's study cases (Tables 3/4, R300 with a 200 m arc, tangent
-#                 sweep) and writes results/cases/summary.csv (hours: 48 runs)
+#                 sweep) in parallel (one per core; CASES_ARGS="--jobs N") with a progress
+#                 bar and writes results/cases/summary.csv (hours: 48 runs); failed.csv
+#                 lists a case that failed (the others go on)
 #
 # The Python virtual environment .venv (fmpy, numpy, scipy, matplotlib, pytest; pinned in
 # python_tests/requirements.txt) is created on demand; it is used only by tests and plots.
@@ -23,6 +28,7 @@ VENV    := .venv
 VPY     := $(VENV)/bin/python
 FMU     := target/fmu/LocoTrackWear.fmu
 RUN_ARGS ?=
+RUN_DIR  ?= results/default_run
 
 .PHONY: all fmu xml run study cases accuracy test test-rust test-python venv bench clean
 
@@ -35,8 +41,8 @@ xml:
 	$(CARGO) run --release -p fmu_build -- xml
 
 run: fmu venv
-	$(CARGO) run --release -p fmu_build -- run --out results/default_run.csv $(RUN_ARGS)
-	$(VPY) python_tests/plot_results.py results/default_run.csv results/default_run.png
+	$(CARGO) run --release -p fmu_build -- run --out-dir $(RUN_DIR) $(RUN_ARGS)
+	$(VPY) python_tests/plot_results.py $(RUN_DIR)
 
 study:
 	$(CARGO) run --release -p fmu_build -- study --out results/study $(STUDY_ARGS)
