@@ -30,12 +30,25 @@ FMU     := target/fmu/LocoTrackWear.fmu
 RUN_ARGS ?=
 RUN_DIR  ?= results/default_run
 
-.PHONY: all fmu xml run study cases accuracy test test-rust test-python venv bench clean
+.PHONY: all fmu xml run study cases accuracy test test-rust test-python venv bench clean cross-tools
 
 all: fmu
 
 fmu:
 	$(CARGO) run --release -p fmu_build -- fmu
+
+# What `make fmu` needs for the win64 binary and its test under Wine: the Rust target, the
+# MinGW-w64 linker and binutils, Wine (Debian packages; installed only where apt-get runs as
+# root, otherwise the commands are printed). Without them `make fmu` packages linux64 only and
+# says why (target/fmu/platforms.txt).
+CROSS_DEBS := gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 wine64
+cross-tools:
+	rustup target add x86_64-pc-windows-gnu || echo "cross-tools: rustup could not add x86_64-pc-windows-gnu"
+	@if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	  dpkg -s $(CROSS_DEBS) >/dev/null 2>&1 || \
+	  (apt-get install -y -q $(CROSS_DEBS) >/dev/null || (apt-get update -q >/dev/null && apt-get install -y -q $(CROSS_DEBS) >/dev/null)) || \
+	  echo "cross-tools: apt-get could not install $(CROSS_DEBS)"; \
+	else echo "cross-tools: as root, run: apt-get install $(CROSS_DEBS)"; fi
 
 xml:
 	$(CARGO) run --release -p fmu_build -- xml

@@ -22,6 +22,7 @@
 mod accuracy;
 mod capi;
 mod cases;
+mod cross;
 mod documentation;
 mod run;
 mod study;
@@ -100,7 +101,7 @@ fn collect_files(dir: &Path, rel: &str, out: &mut Vec<(String, PathBuf)>) -> Res
 }
 
 /// Cargo profile of the packaged library (`Cargo.toml`: release + LTO, stripped).
-const FMU_PROFILE: &str = "fmu-release";
+pub const FMU_PROFILE: &str = "fmu-release";
 
 /// The commit time of the sources as `YYYY-MM-DDThh:mm:ssZ` (the packaged XML's
 /// `generationDateAndTime`), or `None` outside a git checkout.
@@ -156,7 +157,24 @@ fn build_fmu() -> Result<PathBuf, String> {
     let doc = documentation::build(&root().join("docs"))?;
 
     let out = fmu_path();
-    write_archive(&out, &xml, &so_bytes, &resources, &doc)?;
+    let mut binaries = vec![("binaries/linux64/LocoTrackWear.so".to_string(), so_bytes)];
+    let mut notes = vec!["linux64: built".to_string()];
+    for p in &cross::PLATFORMS {
+        match cross::build(p, &root(), &target_dir(), FMU_PROFILE) {
+            Ok(bytes) => {
+                binaries.push((format!("binaries/{}/{}", p.folder, p.file), bytes));
+                notes.push(format!("{}: built", p.folder));
+            }
+            Err(why) => {
+                eprintln!("fmu_build: not packaged: {why}");
+                notes.push(why);
+            }
+        }
+    }
+    write_archive(&out, &xml, &binaries, &resources, &doc)?;
+    let status = target_dir().join("fmu").join("platforms.txt");
+    fs::write(&status, notes.join("\n") + "\n")
+        .map_err(|e| format!("{}: {e}", status.display()))?;
     eprintln!(
         "fmu_build: wrote {} ({} resource files; documentation/index.html from {} docs pages, {} figures)",
         out.display(),
@@ -173,7 +191,7 @@ fn build_fmu() -> Result<PathBuf, String> {
 fn write_archive(
     out: &Path,
     xml: &str,
-    so_bytes: &[u8],
+    binaries: &[(String, Vec<u8>)],
     resources: &[(String, PathBuf)],
     doc: &documentation::Documentation,
 ) -> Result<(), String> {
@@ -190,14 +208,13 @@ fn write_archive(
     zip.start_file("modelDescription.xml", opts).map_err(zerr)?;
     zip.write_all(xml.as_bytes()).map_err(|e| e.to_string())?;
     // directories: the fixed ones, then every folder that holds a documentation file
-    let mut dirs: Vec<String> = [
-        "binaries/",
-        "binaries/linux64/",
-        "resources/",
-        "documentation/",
-    ]
-    .map(String::from)
-    .to_vec();
+    let mut dirs: Vec<String> = vec!["binaries/".into()];
+    for (name, _) in binaries {
+        if let Some(i) = name.rfind('/') {
+            dirs.push(format!("{}/", &name[..i]));
+        }
+    }
+    dirs.extend(["resources/".to_string(), "documentation/".to_string()]);
     for (name, _) in &doc.files {
         let mut d = name.as_str();
         let mut sub = Vec::new();
@@ -217,12 +234,11 @@ fn write_archive(
     for d in &dirs {
         zip.add_directory(d.as_str(), opts).map_err(zerr)?;
     }
-    zip.start_file(
-        "binaries/linux64/LocoTrackWear.so",
-        opts.unix_permissions(0o755),
-    )
-    .map_err(zerr)?;
-    zip.write_all(so_bytes).map_err(|e| e.to_string())?;
+    for (name, bytes) in binaries {
+        zip.start_file(name.as_str(), opts.unix_permissions(0o755))
+            .map_err(zerr)?;
+        zip.write_all(bytes).map_err(|e| e.to_string())?;
+    }
     let mut add_file = |name: &str, path: &Path| -> Result<(), String> {
         let bytes = fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
         zip.start_file(name, opts).map_err(zerr)?;
@@ -331,7 +347,11 @@ mod tests {
         let mut resources = Vec::new();
         collect_files(&resources_dir(), "resources/", &mut resources).unwrap();
         let out = dir.join("t.fmu");
-        write_archive(&out, "<xml/>", b"ELF", &resources, &doc).unwrap();
+        let bins = [(
+            "binaries/linux64/LocoTrackWear.so".to_string(),
+            b"ELF".to_vec(),
+        )];
+        write_archive(&out, "<xml/>", &bins, &resources, &doc).unwrap();
 
         let mut z = zip::ZipArchive::new(fs::File::open(&out).unwrap()).unwrap();
         let mut read = |name: &str| {

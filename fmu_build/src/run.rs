@@ -1355,7 +1355,11 @@ mod tests {
             crate::collect_files(&crate::resources_dir(), "resources/", &mut resources).unwrap();
             let doc = crate::documentation::build(&crate::root().join("docs")).unwrap();
             let out = test_dir("fmu").join("LocoTrackWear.fmu");
-            crate::write_archive(&out, &xml, &fs::read(so).unwrap(), &resources, &doc).unwrap();
+            let bins = [(
+                "binaries/linux64/LocoTrackWear.so".to_string(),
+                fs::read(so).unwrap(),
+            )];
+            crate::write_archive(&out, &xml, &bins, &resources, &doc).unwrap();
             out
         })
     }

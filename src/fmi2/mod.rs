@@ -51,7 +51,8 @@
 //! - The memory-management callbacks are not used (`canNotUseMemoryManagementFunctions`); the
 //!   logger may be NULL (then the FMU is silent).
 //! - `fmuResourceLocation` must be a `file:` URI of an existing directory (`file:///p`,
-//!   `file://localhost/p`, `file:/p`, percent-encoded); NULL is an error (the model reads its
+//!   `file://localhost/p`, `file:/p`, percent-encoded; on Windows `file:///C:/p` is the drive
+//!   path `C:/p`); NULL is an error (the model reads its
 //!   profiles from there).
 //! - The model's own clock starts at 0 at `fmi2ExitInitializationMode`; FMU time = startTime
 //!   plus the simulation time, computed from the internal step count.
@@ -418,7 +419,25 @@ pub fn parse_resource_uri(uri: &str) -> Result<PathBuf, String> {
             "fmuResourceLocation \"{uri}\" must be an absolute file URI"
         ));
     }
-    Ok(PathBuf::from(percent_decode(path)?))
+    let decoded = percent_decode(path)?;
+    if cfg!(windows) {
+        if let Some(d) = drive_path(&decoded) {
+            return Ok(PathBuf::from(d));
+        }
+    }
+    Ok(PathBuf::from(decoded))
+}
+
+/// The Windows path of a file URI's path with a drive letter, `/C:/dir` (or the old `/C|/dir`)
+/// -> `C:/dir`; `None` for other paths. Used on Windows only (there `/C:/dir` is no path).
+pub fn drive_path(p: &str) -> Option<String> {
+    let b = p.as_bytes();
+    if b.len() >= 3 && b[0] == b'/' && b[1].is_ascii_alphabetic() && (b[2] == b':' || b[2] == b'|')
+    {
+        Some(format!("{}:{}", &p[1..2], &p[3..]))
+    } else {
+        None
+    }
 }
 
 // ------------------------------------------------------------------------------------------
@@ -1259,6 +1278,10 @@ mod tests {
             PathBuf::from("/a")
         );
         assert!(parse_resource_uri("file://host/a").is_err());
+        assert_eq!(drive_path("/C:/a/b").as_deref(), Some("C:/a/b"));
+        assert_eq!(drive_path("/z|/x").as_deref(), Some("z:/x"));
+        assert_eq!(drive_path("/a/b"), None);
+        assert_eq!(drive_path("/C"), None);
         assert!(parse_resource_uri("http://x/a").is_err());
         assert!(parse_resource_uri("file:///a%2").is_err());
         assert!(parse_resource_uri("file:relative").is_err());
