@@ -37,13 +37,17 @@ all: fmu
 fmu:
 	$(CARGO) run --release -p fmu_build -- fmu
 
-# What `make fmu` needs for the win64 binary and its test under Wine: the Rust target, the
-# MinGW-w64 linker and binutils, Wine (Debian packages; installed only where apt-get runs as
-# root, otherwise the commands are printed). Without them `make fmu` packages linux64 only and
-# says why (target/fmu/platforms.txt).
+# What `make fmu` needs for the other platform binaries and their tests: the Rust targets
+# (win64, both macOS architectures), zig and cargo-zigbuild (PyPI, into .venv: the glibc-2.17
+# linux64 and the universal darwin64 builds), the MinGW-w64 linker and binutils and Wine
+# (Debian packages; installed only where apt-get runs as root, otherwise the command is
+# printed). What is missing is skipped by `make fmu` with the reason (target/fmu/platforms.txt).
 CROSS_DEBS := gcc-mingw-w64-x86-64 binutils-mingw-w64-x86-64 wine64
-cross-tools:
-	rustup target add x86_64-pc-windows-gnu || echo "cross-tools: rustup could not add x86_64-pc-windows-gnu"
+CROSS_TARGETS := x86_64-pc-windows-gnu x86_64-apple-darwin aarch64-apple-darwin
+cross-tools: venv
+	rustup target add $(CROSS_TARGETS) || echo "cross-tools: rustup could not add $(CROSS_TARGETS)"
+	$(VENV)/bin/pip install --disable-pip-version-check -q -r fmu_build/cross-requirements.txt || \
+	  echo "cross-tools: pip could not install fmu_build/cross-requirements.txt"
 	@if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
 	  dpkg -s $(CROSS_DEBS) >/dev/null 2>&1 || \
 	  (apt-get install -y -q $(CROSS_DEBS) >/dev/null || (apt-get update -q >/dev/null && apt-get install -y -q $(CROSS_DEBS) >/dev/null)) || \

@@ -1,38 +1,76 @@
-//! Cross builds of the FMU library for the FMI platforms besides linux64 (issue 14): today
-//! `win64` (`x86_64-pc-windows-gnu`, linked by MinGW-w64's `x86_64-w64-mingw32-gcc` from the
-//! Debian package `gcc-mingw-w64-x86-64`; the DLL imports only Windows system DLLs).
+//! Builds of the FMU library for the FMI platforms beyond the host's own (issue 14):
+//! - `linux64` against the glibc 2.17 baseline (`x86_64-unknown-linux-gnu.2.17` with
+//!   cargo-zigbuild and zig, both from PyPI into `.venv`), so that the library loads on
+//!   RHEL/Rocky 7 and 8, Ubuntu 18.04+ and Debian 9+; it replaces the host build in the package;
+//! - `win64` (`x86_64-pc-windows-gnu`, linked by MinGW-w64's `x86_64-w64-mingw32-gcc` from the
+//!   Debian package `gcc-mingw-w64-x86-64`; the DLL imports only Windows system DLLs);
+//! - `darwin64`: a universal binary for x86_64 and arm64 Macs (`universal2-apple-darwin` with
+//!   cargo-zigbuild, which links against zig's macOS stubs without an SDK and merges the two).
 //!
-//! Each platform is built with the same cargo profile as the Linux library
-//! ([`crate::FMU_PROFILE`]). A platform whose Rust target or linker is not installed is
-//! skipped with the reason (`make cross-tools` installs them); `make fmu` then packages the
-//! others and writes every reason to `target/fmu/platforms.txt`, which the tests read to say
-//! why they skip.
+//! Every platform uses the cargo profile of the Linux library (`FMU_PROFILE` of `main.rs`). A
+//! platform whose Rust target, linker or zig is not installed is skipped with the reason
+//! (`make cross-tools` installs them); `make fmu` then packages the others and writes every
+//! reason to `target/fmu/platforms.txt`, which the tests read to say why they skip.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// One FMI platform built by cross compilation.
+/// How a platform is built.
+pub enum Tool {
+    /// `cargo build --target` with this linker.
+    Cargo { linker: &'static str },
+    /// `cargo zigbuild --target` (zig as the linker).
+    ZigBuild,
+}
+
+/// One FMI platform built for another target.
 pub struct Platform {
     /// Folder under `binaries/` (FMI 2.0 platform name).
     pub folder: &'static str,
     /// File name in that folder (model identifier + the platform's extension).
     pub file: &'static str,
-    /// Rust target triple.
+    /// Target given to cargo (a Rust triple, with zigbuild's glibc suffix or `universal2`).
     pub target: &'static str,
-    /// Linker program the target needs.
-    pub linker: &'static str,
-    /// The library cargo writes (`target/<triple>/<profile>/<name>`).
+    /// Rust standard libraries the target needs.
+    pub std_targets: &'static [&'static str],
+    /// Directory of the output under the target dir (`<dir>/<profile>/<artifact>`).
+    pub out_dir: &'static str,
     pub artifact: &'static str,
+    pub tool: Tool,
 }
 
-/// The platforms built besides linux64.
-pub const PLATFORMS: [Platform; 1] = [Platform {
-    folder: "win64",
-    file: "LocoTrackWear.dll",
-    target: "x86_64-pc-windows-gnu",
-    linker: "x86_64-w64-mingw32-gcc",
-    artifact: "locotrackwear.dll",
-}];
+/// The platforms built besides the host library, in package order.
+pub const PLATFORMS: [Platform; 3] = [
+    Platform {
+        folder: "linux64",
+        file: "LocoTrackWear.so",
+        target: "x86_64-unknown-linux-gnu.2.17",
+        std_targets: &["x86_64-unknown-linux-gnu"],
+        out_dir: "x86_64-unknown-linux-gnu",
+        artifact: "liblocotrackwear.so",
+        tool: Tool::ZigBuild,
+    },
+    Platform {
+        folder: "win64",
+        file: "LocoTrackWear.dll",
+        target: "x86_64-pc-windows-gnu",
+        std_targets: &["x86_64-pc-windows-gnu"],
+        out_dir: "x86_64-pc-windows-gnu",
+        artifact: "locotrackwear.dll",
+        tool: Tool::Cargo {
+            linker: "x86_64-w64-mingw32-gcc",
+        },
+    },
+    Platform {
+        folder: "darwin64",
+        file: "LocoTrackWear.dylib",
+        target: "universal2-apple-darwin",
+        std_targets: &["x86_64-apple-darwin", "aarch64-apple-darwin"],
+        out_dir: "universal2-apple-darwin",
+        artifact: "liblocotrackwear.dylib",
+        tool: Tool::ZigBuild,
+    },
+];
 
 /// Whether the Rust standard library of `target` is installed.
 fn target_installed(target: &str) -> bool {
@@ -50,11 +88,22 @@ fn target_installed(target: &str) -> bool {
     }
 }
 
-fn linker_found(linker: &str) -> bool {
-    Command::new(linker)
-        .arg("--version")
+fn runs(program: &str, arg: &str, path: &str) -> bool {
+    Command::new(program)
+        .arg(arg)
+        .env("PATH", path)
         .output()
         .is_ok_and(|o| o.status.success())
+}
+
+/// `PATH` with the project's `.venv/bin` (where `make cross-tools` puts zig and
+/// cargo-zigbuild) in front.
+fn tool_path(root: &Path) -> String {
+    let venv: PathBuf = root.join(".venv").join("bin");
+    match std::env::var("PATH") {
+        Ok(p) => format!("{}:{p}", venv.display()),
+        Err(_) => venv.display().to_string(),
+    }
 }
 
 /// Builds `p` and returns the library's bytes, or the reason it was not built.
@@ -64,28 +113,44 @@ pub fn build(
     target_dir: &Path,
     profile: &str,
 ) -> Result<Vec<u8>, String> {
-    if !target_installed(p.target) {
-        return Err(format!(
-            "{}: Rust target {} not installed (`make cross-tools` or `rustup target add {}`)",
-            p.folder, p.target, p.target
-        ));
+    for t in p.std_targets {
+        if !target_installed(t) {
+            return Err(format!(
+                "{}: Rust target {t} not installed (`make cross-tools` or `rustup target add {t}`)",
+                p.folder
+            ));
+        }
     }
-    if !linker_found(p.linker) {
-        return Err(format!(
-            "{}: linker {} not found (`make cross-tools` installs it)",
-            p.folder, p.linker
-        ));
-    }
+    let path = tool_path(root);
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let env_key = format!(
-        "CARGO_TARGET_{}_LINKER",
-        p.target.to_uppercase().replace('-', "_")
-    );
-    let status = Command::new(&cargo)
-        .current_dir(root)
-        .env(env_key, p.linker)
+    let mut cmd = Command::new(&cargo);
+    cmd.current_dir(root).env("PATH", &path);
+    match p.tool {
+        Tool::Cargo { linker } => {
+            if !runs(linker, "--version", &path) {
+                return Err(format!(
+                    "{}: linker {linker} not found (`make cross-tools` installs it)",
+                    p.folder
+                ));
+            }
+            let key = format!(
+                "CARGO_TARGET_{}_LINKER",
+                p.target.to_uppercase().replace('-', "_")
+            );
+            cmd.env(key, linker).arg("build");
+        }
+        Tool::ZigBuild => {
+            if !runs("cargo-zigbuild", "--version", &path) {
+                return Err(format!(
+                    "{}: cargo-zigbuild not found (`make cross-tools` installs it and zig into .venv)",
+                    p.folder
+                ));
+            }
+            cmd.arg("zigbuild");
+        }
+    }
+    let status = cmd
         .args([
-            "build",
             "--profile",
             profile,
             "--lib",
@@ -102,6 +167,6 @@ pub fn build(
             p.folder, p.target
         ));
     }
-    let lib = target_dir.join(p.target).join(profile).join(p.artifact);
+    let lib = target_dir.join(p.out_dir).join(profile).join(p.artifact);
     std::fs::read(&lib).map_err(|e| format!("{}: {}: {e}", p.folder, lib.display()))
 }

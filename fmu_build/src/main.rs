@@ -6,7 +6,8 @@
 //! - `fmu`: `cargo build --profile fmu-release --lib` of the root crate (LTO, stripped),
 //!   regenerates the checked-in XML, and zips
 //!   `target/fmu/LocoTrackWear.fmu` with `modelDescription.xml`,
-//!   `binaries/linux64/LocoTrackWear.so` (copied from `target/fmu-release/liblocotrackwear.so`),
+//!   `binaries/linux64/LocoTrackWear.so` (the glibc-2.17 build of [`cross`], else the host
+//!   build `target/fmu-release/liblocotrackwear.so`), the other platforms of [`cross`],
 //!   `resources/` (copied from `fmu_build/resources/`) and `documentation/index.html`
 //!   (generated from `docs/*.md` and the variable table, with the figures the pages show, see
 //!   [`documentation`]); the zip is deterministic (fixed time stamps, sorted entries);
@@ -158,14 +159,23 @@ fn build_fmu() -> Result<PathBuf, String> {
 
     let out = fmu_path();
     let mut binaries = vec![("binaries/linux64/LocoTrackWear.so".to_string(), so_bytes)];
-    let mut notes = vec!["linux64: built".to_string()];
+    let mut notes = Vec::new();
     for p in &cross::PLATFORMS {
+        let name = format!("binaries/{}/{}", p.folder, p.file);
         match cross::build(p, &root(), &target_dir(), FMU_PROFILE) {
             Ok(bytes) => {
-                binaries.push((format!("binaries/{}/{}", p.folder, p.file), bytes));
-                notes.push(format!("{}: built", p.folder));
+                notes.push(format!("{}: built for {}", p.folder, p.target));
+                match binaries.iter_mut().find(|(n, _)| *n == name) {
+                    Some(b) => b.1 = bytes, // the glibc-2.17 build replaces the host's
+                    None => binaries.push((name, bytes)),
+                }
             }
             Err(why) => {
+                let why = if binaries.iter().any(|(n, _)| *n == name) {
+                    format!("{why}; the host build is packaged instead")
+                } else {
+                    why
+                };
                 eprintln!("fmu_build: not packaged: {why}");
                 notes.push(why);
             }
