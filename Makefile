@@ -30,7 +30,7 @@ FMU     := target/fmu/LocoTrackWear.fmu
 RUN_ARGS ?=
 RUN_DIR  ?= results/default_run
 
-.PHONY: all fmu xml run study cases accuracy test test-rust test-python venv bench clean cross-tools
+.PHONY: all fmu xml run study cases accuracy test test-rust test-python venv bench clean cross-tools cross-check
 
 all: fmu
 
@@ -56,6 +56,11 @@ cross-tools: venv
 
 xml:
 	$(CARGO) run --release -p fmu_build -- xml
+
+# fmi-cross-check style reference result of the DefaultExperiment (65.4 s simulated, about
+# 8 minutes): results/cross-check/fmus/2.0/cs/linux64/LocoTrackWear/<version>/LocoTrackWear/
+cross-check: fmu
+	$(CARGO) run --release -p fmu_build -- crosscheck $(CROSSCHECK_ARGS)
 
 run: fmu venv
 	$(CARGO) run --release -p fmu_build -- run --out-dir $(RUN_DIR) $(RUN_ARGS)

@@ -18,12 +18,15 @@
 //!   through the FMI 2.0 C ABI with `--set NAME=VALUE` parameters, a progress display, a
 //!   summary table and a results folder (default `results/default_run/`), see [`run`];
 //! - `study`, `cases`, `accuracy`: runs through the plain Rust `Simulation` API, see
-//!   [`study`], [`cases`], [`accuracy`].
+//!   [`study`], [`cases`], [`accuracy`];
+//! - `crosscheck ...`: the fmi-cross-check style reference result of the DefaultExperiment
+//!   (`results/cross-check/`), see [`crosscheck`].
 
 mod accuracy;
 mod capi;
 mod cases;
 mod cross;
+mod crosscheck;
 mod documentation;
 mod run;
 mod study;
@@ -34,7 +37,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-const USAGE: &str = "usage: fmu_build <xml | fmu | doc [--docs DIR] [--out DIR] | run [--fmu PATH] [--stop-time T] [--step H] [--every N] [--set NAME=VALUE]... [--out-dir DIR] [--outputs PATTERN,...] [--all-outputs] [--progress-every S] | study [--stop-time T] [--rigid] [--fixed] [--mileage-factor F] [--out DIR] | cases [--list] [--only ID,...] [--length-scale F] [--jobs N] [--set NAME=VALUE]... [--progress-every S] [--out DIR] | accuracy run|compare ...>";
+const USAGE: &str = "usage: fmu_build <xml | fmu | doc [--docs DIR] [--out DIR] | run [--fmu PATH] [--stop-time T] [--step H] [--every N] [--set NAME=VALUE]... [--out-dir DIR] [--outputs PATTERN,...] [--all-outputs] [--progress-every S] | study [--stop-time T] [--rigid] [--fixed] [--mileage-factor F] [--out DIR] | cases [--list] [--only ID,...] [--length-scale F] [--jobs N] [--set NAME=VALUE]... [--progress-every S] [--out DIR] | accuracy run|compare ... | crosscheck [--fmu PATH] [--stop-time T] [--interval S] [--out DIR]>";
 
 /// The profile directory shipped in the FMU's resources.
 fn resources_dir() -> PathBuf {
@@ -318,6 +321,15 @@ fn main() -> ExitCode {
         Some("study") => study::study(&args[1..], &resources_dir()),
         Some("cases") => cases::cases(&args[1..], &resources_dir()),
         Some("accuracy") => accuracy::accuracy(&args[1..], &resources_dir()),
+        Some("crosscheck") => crosscheck::parse(&args[1..], fmu_path()).and_then(|o| {
+            let work = target_dir().join("fmu").join("crosscheck");
+            let dir = crosscheck::run(&o, &work)?;
+            eprintln!(
+                "fmu_build: wrote the cross-check result set to {}",
+                dir.display()
+            );
+            Ok(())
+        }),
         _ => Err(USAGE.to_string()),
     };
     match r {
@@ -333,6 +345,53 @@ fn main() -> ExitCode {
 mod tests {
     use super::*;
     use std::io::Read;
+
+    /// A short cross-check result set: the layout, the quoted CSV header of the signals, one
+    /// row per output interval with finite values, the options file.
+    #[test]
+    fn crosscheck_writes_the_result_set() {
+        let fmu = run::tests::test_fmu();
+        let dir = std::env::temp_dir().join(format!("fmu_build-cc-{}", std::process::id()));
+        let _ = fs::remove_dir_all(&dir);
+        let args: Vec<String> = ["--stop-time", "0.05", "--interval", "0.01", "--out"]
+            .iter()
+            .map(|s| s.to_string())
+            .chain([dir.join("out").display().to_string()])
+            .collect();
+        let o = crosscheck::parse(&args, fmu.clone()).unwrap();
+        let res = crosscheck::run(&o, &dir.join("work")).unwrap();
+        assert!(res.ends_with("fmus/2.0/cs/linux64/LocoTrackWear/0.1.0/LocoTrackWear"));
+        let csv = fs::read_to_string(res.join("LocoTrackWear_ref.csv")).unwrap();
+        let mut lines = csv.lines();
+        let header = lines.next().unwrap();
+        assert!(
+            header.starts_with("\"time\",\"vehicle.position\","),
+            "{header}"
+        );
+        let rows: Vec<Vec<f64>> = lines
+            .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+            .collect();
+        assert_eq!(rows.len(), 6, "t = 0, 0.01 .. 0.05");
+        for (k, r) in rows.iter().enumerate() {
+            assert_eq!(r.len(), 1 + crosscheck::SIGNALS.len());
+            assert!((r[0] - k as f64 * 0.01).abs() < 1e-12);
+            assert!(r.iter().all(|x| x.is_finite()));
+        }
+        // vehicle.position = V t, P near the static wheel load
+        assert!((rows[5][1] - 60.0 / 3.6 * 0.05).abs() < 1e-9);
+        assert!(rows[5][3] > 5e4 && rows[5][3] < 1.5e5, "P {}", rows[5][3]);
+        let opt = fs::read_to_string(res.join("LocoTrackWear_ref.opt")).unwrap();
+        assert_eq!(
+            opt,
+            "StartTime, 0.0\nStopTime, 0.05\nStepSize, 0.001\nRelTol, 0.0001\n"
+        );
+        assert!(res.join("LocoTrackWear.fmu").exists());
+        assert!(fs::read_to_string(res.join("ReadMe.md"))
+            .unwrap()
+            .contains("`wheelset[1].left.P`"));
+        assert!(crosscheck::parse(&["--interval".into(), "0.0015".into()], fmu).is_err());
+        let _ = fs::remove_dir_all(&dir);
+    }
 
     #[test]
     fn file_uri_round_trips_through_the_fmu_parser() {

@@ -1169,7 +1169,7 @@ pub fn summary_table(s: &Summary) -> String {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use std::sync::OnceLock;
 
@@ -1335,6 +1335,10 @@ mod tests {
     /// An FMU packaged once for these tests from the cdylib of this tree: the copy cargo
     /// writes next to the test executable (`target/release/deps/`) when it is there, else
     /// `target/release/liblocotrackwear.so`; whichever is newer.
+    pub(crate) fn test_fmu() -> PathBuf {
+        fmu().to_path_buf()
+    }
+
     fn fmu() -> &'static Path {
         static FMU: OnceLock<PathBuf> = OnceLock::new();
         FMU.get_or_init(|| {
