@@ -3,8 +3,9 @@
 //! Reports, for the default study case (R300, flexible track, online wear, irregularities) at
 //! its default settings (implicit wheel/rail coupling): the real-time factor (simulated seconds
 //! per wall-clock second, one core), the same for rigid track with online wear, both side by
-//! side with the explicit coupling at its converged step (2.5e-5 s) measured in the same run
-//! (speed-up ratios), the time per internal step split into contact search, FASTSIM + wear,
+//! side with the explicit coupling at its converged step (2.5e-5 s, wear sampled every step: the
+//! old default) measured in the same run (speed-up ratios), the default wear sampling (1 ms)
+//! against every-step sampling, the time per internal step split into contact search, FASTSIM + wear,
 //! the implicit coupling solve, track and vehicle, and how the cost grows with the number of
 //! rail modes, the window length and the FASTSIM grid (as ratios to the default). Set
 //! `LTW_BENCH_SECONDS` to change the simulated time per case (default 1 s, after 0.2 s of
@@ -79,8 +80,12 @@ fn main() {
     p.wear.enabled = false;
     let nowear = run("flexible track, wear off", p, seconds);
     let mut p = base.clone();
+    p.wear.sample_interval = 0.0;
+    let every = run("flexible, wear sampled every step (interval 0)", p, seconds);
+    let mut p = base.clone();
     p.solver.coupling = COUPLING_EXPLICIT;
     p.solver.step = EXPLICIT_CONVERGED_STEP;
+    p.wear.sample_interval = 0.0; // the old default sampled the wear every step
     let def_ex = run(
         "default case, explicit, h = 2.5e-5 s (old default)",
         p.clone(),
@@ -95,9 +100,11 @@ fn main() {
         rigid.rtf / rigid_ex.rtf
     );
     println!(
-        "ratios to default: rigid {:.2}x faster, wear off {:.2}x faster",
+        "ratios to default: rigid {:.2}x faster, wear off {:.2}x faster; the default wear sampling \
+         (1 ms) is {:.2}x faster than sampling every step",
         rigid.rtf / def.rtf,
-        nowear.rtf / def.rtf
+        nowear.rtf / def.rtf,
+        def.rtf / every.rtf
     );
     println!("-- cost vs number of rail modes per family (ratio of us/step to default)");
     // (torsion modes at most 60: more torsion modes are unstable at h = 1e-4, see params)

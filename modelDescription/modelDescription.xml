@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{43f7cb27-d558-09c7-ec7c-5585879e9180}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" author="LocoTrackWear developers" version="0.1.0" copyright="Copyright 2026 LocoTrackWear developers" license="Apache-2.0" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{343173be-dc9c-1b01-53e5-973d31d20c13}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" author="LocoTrackWear developers" version="0.1.0" copyright="Copyright 2026 LocoTrackWear developers" license="Apache-2.0" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LocoTrackWear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -5581,115 +5581,119 @@
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
     <!-- index 1374 -->
-    <ScalarVariable name="wheelset[1].equivalent_conicity" valueReference="1373" description="Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="wear.sample_interval" valueReference="1373" description="Interval between wear samples (0 = every internal step); each sample is weighted by the time since the last" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 1375 -->
-    <ScalarVariable name="wheelset[1].left.flange_thickness" valueReference="1374" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheelset[1].equivalent_conicity" valueReference="1374" description="Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 1376 -->
-    <ScalarVariable name="wheelset[1].left.flange_height" valueReference="1375" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.flange_thickness" valueReference="1375" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1377 -->
-    <ScalarVariable name="wheelset[1].left.flange_slope" valueReference="1376" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.flange_height" valueReference="1376" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1378 -->
-    <ScalarVariable name="wheelset[1].right.flange_thickness" valueReference="1377" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.flange_slope" valueReference="1377" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1379 -->
-    <ScalarVariable name="wheelset[1].right.flange_height" valueReference="1378" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.flange_thickness" valueReference="1378" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1380 -->
-    <ScalarVariable name="wheelset[1].right.flange_slope" valueReference="1379" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.flange_height" valueReference="1379" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1381 -->
-    <ScalarVariable name="wheelset[2].equivalent_conicity" valueReference="1380" description="Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 1382 -->
-    <ScalarVariable name="wheelset[2].left.flange_thickness" valueReference="1381" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.flange_slope" valueReference="1380" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
+    <!-- index 1382 -->
+    <ScalarVariable name="wheelset[2].equivalent_conicity" valueReference="1381" description="Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
     <!-- index 1383 -->
-    <ScalarVariable name="wheelset[2].left.flange_height" valueReference="1382" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.flange_thickness" valueReference="1382" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1384 -->
-    <ScalarVariable name="wheelset[2].left.flange_slope" valueReference="1383" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.flange_height" valueReference="1383" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1385 -->
-    <ScalarVariable name="wheelset[2].right.flange_thickness" valueReference="1384" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.flange_slope" valueReference="1384" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1386 -->
-    <ScalarVariable name="wheelset[2].right.flange_height" valueReference="1385" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.flange_thickness" valueReference="1385" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1387 -->
-    <ScalarVariable name="wheelset[2].right.flange_slope" valueReference="1386" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.flange_height" valueReference="1386" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1388 -->
-    <ScalarVariable name="wheelset[3].equivalent_conicity" valueReference="1387" description="Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 1389 -->
-    <ScalarVariable name="wheelset[3].left.flange_thickness" valueReference="1388" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.flange_slope" valueReference="1387" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
+    <!-- index 1389 -->
+    <ScalarVariable name="wheelset[3].equivalent_conicity" valueReference="1388" description="Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
     <!-- index 1390 -->
-    <ScalarVariable name="wheelset[3].left.flange_height" valueReference="1389" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.flange_thickness" valueReference="1389" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1391 -->
-    <ScalarVariable name="wheelset[3].left.flange_slope" valueReference="1390" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.flange_height" valueReference="1390" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1392 -->
-    <ScalarVariable name="wheelset[3].right.flange_thickness" valueReference="1391" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.flange_slope" valueReference="1391" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1393 -->
-    <ScalarVariable name="wheelset[3].right.flange_height" valueReference="1392" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.flange_thickness" valueReference="1392" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1394 -->
-    <ScalarVariable name="wheelset[3].right.flange_slope" valueReference="1393" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.flange_height" valueReference="1393" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1395 -->
-    <ScalarVariable name="wheelset[4].equivalent_conicity" valueReference="1394" description="Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 1396 -->
-    <ScalarVariable name="wheelset[4].left.flange_thickness" valueReference="1395" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.flange_slope" valueReference="1394" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
+    <!-- index 1396 -->
+    <ScalarVariable name="wheelset[4].equivalent_conicity" valueReference="1395" description="Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
     <!-- index 1397 -->
-    <ScalarVariable name="wheelset[4].left.flange_height" valueReference="1396" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.flange_thickness" valueReference="1396" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1398 -->
-    <ScalarVariable name="wheelset[4].left.flange_slope" valueReference="1397" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.flange_height" valueReference="1397" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1399 -->
-    <ScalarVariable name="wheelset[4].right.flange_thickness" valueReference="1398" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.flange_slope" valueReference="1398" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1400 -->
-    <ScalarVariable name="wheelset[4].right.flange_height" valueReference="1399" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.flange_thickness" valueReference="1399" description="Flange thickness Sd of the current profile (EN 15313: 10 mm above the tread datum, from the flange back)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1401 -->
-    <ScalarVariable name="wheelset[4].right.flange_slope" valueReference="1400" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.flange_height" valueReference="1400" description="Flange height Sh of the current profile (EN 15313: flange tip above the tread datum)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1402 -->
+    <ScalarVariable name="wheelset[4].right.flange_slope" valueReference="1401" description="Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
   </ModelVariables>
@@ -6924,7 +6928,6 @@
       <Unknown index="1370" dependencies="" dependenciesKind=""/>
       <Unknown index="1371" dependencies="" dependenciesKind=""/>
       <Unknown index="1372" dependencies="" dependenciesKind=""/>
-      <Unknown index="1374" dependencies="" dependenciesKind=""/>
       <Unknown index="1375" dependencies="" dependenciesKind=""/>
       <Unknown index="1376" dependencies="" dependenciesKind=""/>
       <Unknown index="1377" dependencies="" dependenciesKind=""/>
@@ -6952,6 +6955,7 @@
       <Unknown index="1399" dependencies="" dependenciesKind=""/>
       <Unknown index="1400" dependencies="" dependenciesKind=""/>
       <Unknown index="1401" dependencies="" dependenciesKind=""/>
+      <Unknown index="1402" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="144"/>
@@ -8067,7 +8071,6 @@
       <Unknown index="1254"/>
       <Unknown index="1255"/>
       <Unknown index="1256"/>
-      <Unknown index="1374"/>
       <Unknown index="1375"/>
       <Unknown index="1376"/>
       <Unknown index="1377"/>
@@ -8095,6 +8098,7 @@
       <Unknown index="1399"/>
       <Unknown index="1400"/>
       <Unknown index="1401"/>
+      <Unknown index="1402"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -303,7 +303,7 @@ impl WheelRail {
         vs: &VehicleState,
         irregularity: &Irregularity,
         track: &mut Track,
-        mut step: Option<(f64, Option<&mut WearModel>)>,
+        mut step: Option<(f64, Option<(&mut WearModel, f64)>)>,
         timing: &mut Option<StepTimings>,
     ) -> [WheelsetLoad; 4] {
         let dt = step.as_ref().map(|s| s.0);
@@ -472,7 +472,9 @@ impl WheelRail {
                     if normal <= 0.0 {
                         continue;
                     }
-                    let wear = step.as_mut().and_then(|s| s.1.as_deref_mut());
+                    let wear = step
+                        .as_mut()
+                        .and_then(|s| s.1.as_mut().map(|(m, w)| (&mut **m, *w)));
                     let at = (w, s_w[w]);
                     self.patch(p, side, at, &cp, normal, &cr, dt, wear, timing, &mut result);
                 }
@@ -500,7 +502,9 @@ impl WheelRail {
                         penetration: delta,
                         ..cp
                     };
-                    let wear = step.as_mut().and_then(|s| s.1.as_deref_mut());
+                    let wear = step
+                        .as_mut()
+                        .and_then(|s| s.1.as_mut().map(|(m, w)| (&mut **m, *w)));
                     let at = (w, s_w[w]);
                     self.patch(p, side, at, &cp, normal, &cr, dt, wear, timing, &mut result);
                 }
@@ -626,7 +630,7 @@ impl WheelRail {
         normal: f64,
         cr: &Creepage,
         dt: Option<f64>,
-        wear: Option<&mut WearModel>,
+        wear: Option<(&mut WearModel, f64)>,
         timing: &mut Option<StepTimings>,
         result: &mut [WheelsetLoad; 4],
     ) {
@@ -640,7 +644,16 @@ impl WheelRail {
             p.contact.nu,
         );
         let t_fs = timing.map(|_| std::time::Instant::now());
-        let sol = self.fastsim.solve(
+        // the per-cell field only when this step samples the wear (the forces are the same
+        // bits either way)
+        let accumulate = dt.is_some() && wear.is_some() && p.wear.enabled;
+        let solve = if accumulate {
+            Fastsim::solve
+        } else {
+            Fastsim::solve_forces
+        };
+        let sol = solve(
+            &mut self.fastsim,
             ell.a,
             ell.b,
             cr,
@@ -650,20 +663,18 @@ impl WheelRail {
             p.contact.nu,
         );
         let (fx, fy, mz) = (sol.fx, sol.fy, sol.mz);
-        if let (Some(dt), Some(wear)) = (dt, wear) {
-            if p.wear.enabled {
-                wear.accumulate(
-                    wi,
-                    side,
-                    cp,
-                    self.fastsim.solution(),
-                    p.vehicle.speed,
-                    dt,
-                    p.vehicle.r0,
-                    p.wear.mileage_factor,
-                    p.wear.density,
-                );
-            }
+        if let (true, Some((wear, weight))) = (accumulate, wear) {
+            wear.accumulate(
+                wi,
+                side,
+                cp,
+                self.fastsim.solution(),
+                p.vehicle.speed,
+                weight,
+                p.vehicle.r0,
+                p.wear.mileage_factor,
+                p.wear.density,
+            );
         }
         if let (Some(t0), Some(tm)) = (t_fs, timing.as_mut()) {
             tm.fastsim_wear += t0.elapsed().as_secs_f64();

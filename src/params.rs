@@ -452,6 +452,10 @@ pub struct WearParams {
     pub mileage_factor: f64,
     /// Fine accumulation grid spacing (m).
     pub fine_grid: f64,
+    /// Interval between the wear samples (s): the wear is accumulated from the contact field
+    /// of one internal step in every interval, weighted by the time since the last sample;
+    /// 0 = every internal step. Default 1e-3 s (converged, `docs/wear.md`).
+    pub sample_interval: f64,
 }
 
 impl Default for WearParams {
@@ -463,6 +467,7 @@ impl Default for WearParams {
             filter_window: 0.002,
             mileage_factor: 1.0,
             fine_grid: 1e-4,
+            sample_interval: 1e-3,
         }
     }
 }

@@ -190,6 +190,8 @@ pub struct Simulation {
     frames: [BodyFrame; NBODY],
     profile_buf: (Vec<f64>, Vec<f64>),
     revolutions: [u64; NWHEEL],
+    /// Time since the last wear sample (s; `wear.sample_interval`).
+    wear_pending: f64,
     /// Maintenance indicators of the current profiles (updated with each profile update).
     flange: [FlangeDimensions; NWHEEL],
     conicity: [f64; 4],
@@ -222,6 +224,12 @@ impl Simulation {
         let h = params.solver.step;
         if !(h > 0.0 && h.is_finite()) {
             return Err(SimError::Param(format!("solver.step = {h} must be > 0")));
+        }
+        let wi = params.wear.sample_interval;
+        if !(wi >= 0.0 && wi.is_finite()) {
+            return Err(SimError::Param(format!(
+                "wear.sample_interval = {wi} s must be >= 0 (0: every internal step)"
+            )));
         }
         let p = &params;
         let wheel_path = resource_dir.join(&p.contact.wheel_profile);
@@ -298,6 +306,7 @@ impl Simulation {
             frames: [BodyFrame::default(); NBODY],
             profile_buf: (Vec::new(), Vec::new()),
             revolutions: [0; NWHEEL],
+            wear_pending: 0.0,
             flange: [FlangeDimensions::default(); NWHEEL],
             conicity: [f64::NAN; 4],
             outputs,
@@ -459,7 +468,19 @@ impl Simulation {
             frames: &self.frames,
             s_centre,
         };
-        let step = step.map(|h| (h, Some(&mut self.wear)));
+        // wear sampled once per `wear.sample_interval`, weighted by the time since the last
+        // sample (every step, weight h, for an interval of 0)
+        let step = step.map(|h| {
+            self.wear_pending += h;
+            let interval = self.params.wear.sample_interval;
+            if interval <= 0.0 || self.wear_pending >= interval * (1.0 - 1e-9) {
+                let weight = self.wear_pending;
+                self.wear_pending = 0.0;
+                (h, Some((&mut self.wear, weight)))
+            } else {
+                (h, None)
+            }
+        });
         self.wheel_rail.forces(
             &self.params,
             &vs,

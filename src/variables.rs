@@ -784,6 +784,7 @@ pub fn build_table() -> Vec<VariableDef> {
 
     // ---- added later: appended so that the earlier value references stay ----
     integer(t, "solver.coupling", 0, 1, "Wheel/rail coupling: 0 explicit (reference), 1 implicit normal contact with the rail compliance of the step", |p| p.solver.coupling, |p, v| p.solver.coupling = v);
+    real(t, "wear.sample_interval", "s", 0.0, 1.0, "Interval between wear samples (0 = every internal step); each sample is weighted by the time since the last", |p| p.wear.sample_interval, |p, v| p.wear.sample_interval = v);
     // maintenance indicators of the current (worn) profiles, updated with each profile update
     for w in 0..4 {
         let n = w + 1;

@@ -32,6 +32,7 @@ fn one_cell_patch(p_pa: f64, slip: f64, dx: f64, dy: f64) -> PatchSolution {
         fx: 0.0,
         fy: 0.0,
         mz: 0.0,
+        forces_only: false,
     }
 }
 

@@ -1,7 +1,8 @@
 //! `fmu_build accuracy`: the accuracy table of the wheel/rail coupling (issue 10).
 //!
 //! `accuracy run [--step H] [--coupling explicit|implicit] [--rigid] [--fixed] [--guard]
-//! [--stop-time T] [--length-scale F] [--mileage-factor F] [--label L] [--out FILE.json]`
+//! [--stop-time T] [--length-scale F] [--mileage-factor F] [--wear-sample-interval S]
+//! [--label L] [--out FILE.json]`
 //! (options apply in order; `--guard` selects the shortened case of [`guard_params`]) runs one
 //! case through the Rust
 //! `Simulation` API (default case: R300, 1090 m, irregularities, online wear) with
@@ -353,6 +354,12 @@ pub fn accuracy(args: &[String], resources: &Path) -> Result<(), String> {
                 match args[i].as_str() {
                     "--step" => {
                         p.solver.step = value(i)?.parse().map_err(|e| format!("--step: {e}"))?;
+                        i += 1;
+                    }
+                    "--wear-sample-interval" => {
+                        p.wear.sample_interval = value(i)?
+                            .parse()
+                            .map_err(|e| format!("--wear-sample-interval: {e}"))?;
                         i += 1;
                     }
                     "--coupling" => {

@@ -116,6 +116,9 @@ pub struct PatchSolution {
     pub fx: f64,
     pub fy: f64,
     pub mz: f64,
+    /// True after [`Fastsim::solve_forces`]: the per-cell arrays are not this solution's.
+    #[serde(default)]
+    pub forces_only: bool,
 }
 
 impl PatchSolution {
@@ -179,6 +182,7 @@ impl Fastsim {
                 fx: 0.0,
                 fy: 0.0,
                 mz: 0.0,
+                forces_only: false,
             },
             shape_sum,
             flex: [0.0; 3],
@@ -235,6 +239,7 @@ impl Fastsim {
         s.fx = 0.0;
         s.fy = 0.0;
         s.mz = 0.0;
+        s.forces_only = false;
         self.flex = [0.0; 3];
         self.slip_cells = 0;
         self.p_max = 0.0;
@@ -254,6 +259,39 @@ impl Fastsim {
         mu: f64,
         g_shear: f64,
         nu: f64,
+    ) -> &PatchSolution {
+        self.solve_impl(a, b, creep, normal_force, mu, g_shear, nu, true)
+    }
+
+    /// [`Fastsim::solve`] for the total forces only: the same integration and bit for bit the
+    /// same `fx`, `fy`, `mz`, without the per-cell tractions and slips (the wear model's field;
+    /// `PatchSolution::forces_only` is set and the cell arrays are left as they were). Saves the
+    /// slip divisions and the stores of every cell.
+    #[allow(clippy::too_many_arguments)]
+    pub fn solve_forces(
+        &mut self,
+        a: f64,
+        b: f64,
+        creep: &Creepage,
+        normal_force: f64,
+        mu: f64,
+        g_shear: f64,
+        nu: f64,
+    ) -> &PatchSolution {
+        self.solve_impl(a, b, creep, normal_force, mu, g_shear, nu, false)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn solve_impl(
+        &mut self,
+        a: f64,
+        b: f64,
+        creep: &Creepage,
+        normal_force: f64,
+        mu: f64,
+        g_shear: f64,
+        nu: f64,
+        field: bool,
     ) -> &PatchSolution {
         let valid = a > 0.0
             && b > 0.0
@@ -309,9 +347,17 @@ impl Fastsim {
         // grouping (same operations in the same order), and the totals are summed in strip order.
         while j < ny {
             let sums = if j + LANES <= ny {
-                strips::<LANES>(s, j, &k)
+                if field {
+                    strips::<LANES, true>(s, j, &k)
+                } else {
+                    strips::<LANES, false>(s, j, &k)
+                }
             } else {
-                let one = strips::<1>(s, j, &k);
+                let one = if field {
+                    strips::<1, true>(s, j, &k)
+                } else {
+                    strips::<1, false>(s, j, &k)
+                };
                 let mut t = [[0.0; 4]; LANES];
                 t[0] = one[0];
                 t
@@ -328,6 +374,7 @@ impl Fastsim {
         s.fx = fx;
         s.fy = fy;
         s.mz = mz;
+        s.forces_only = !field;
         self.slip_cells = slip_cells;
         &self.sol
     }
@@ -355,7 +402,11 @@ struct PatchConsts {
 /// Integrates `L` strips `j0 .. j0 + L` (see the module docs), writing their cells into `s`;
 /// returns per strip `[F_x, F_y, M_z, slipping cells]`.
 #[inline(always)]
-fn strips<const L: usize>(s: &mut PatchSolution, j0: usize, k: &PatchConsts) -> [[f64; 4]; L] {
+fn strips<const L: usize, const FIELD: bool>(
+    s: &mut PatchSolution,
+    j0: usize,
+    k: &PatchConsts,
+) -> [[f64; 4]; L] {
     let nx = s.nx;
     let dv = 2.0 / k.ny as f64;
     let dy = dv * k.b;
@@ -393,17 +444,21 @@ fn strips<const L: usize>(s: &mut PatchSolution, j0: usize, k: &PatchConsts) -> 
                 let f = bound / t2.sqrt();
                 let psx = qx * f;
                 let psy = qy * f;
-                s.sx[idx] = k.lx / h * (psx - qx);
-                s.sy[idx] = k.ly / h * (psy - qy);
+                if FIELD {
+                    s.sx[idx] = k.lx / h * (psx - qx);
+                    s.sy[idx] = k.ly / h * (psy - qy);
+                }
                 qx = psx;
                 qy = psy;
                 acc[l][3] += 1.0;
-            } else {
+            } else if FIELD {
                 s.sx[idx] = 0.0;
                 s.sy[idx] = 0.0;
             }
-            s.px[idx] = qx;
-            s.py[idx] = qy;
+            if FIELD {
+                s.px[idx] = qx;
+                s.py[idx] = qy;
+            }
             acc[l][0] += qx;
             acc[l][1] += qy;
             acc[l][2] += xn * qy - y[l] * qx;
@@ -480,5 +535,29 @@ mod tests {
         let s = f.solve(0.006, 0.004, &c, 1e5, 0.3, 8.2e10, 0.28);
         let aj = 0.006 * (1.0 - (s.strip_y[0] / 0.004f64).powi(2)).sqrt();
         assert!((s.cell_x(0, 0) - (aj - 0.5 * s.strip_dx[0])).abs() < 1e-15);
+    }
+    /// The forces-only solve gives the forces of the full solve bit for bit (stick, partial
+    /// and full slip, with spin, several aspect ratios) and flags its missing field.
+    #[test]
+    fn forces_only_solve_gives_the_same_forces() {
+        let mut full = Fastsim::new(DEFAULT_NX, DEFAULT_NY);
+        let mut lean = Fastsim::new(DEFAULT_NX, DEFAULT_NY);
+        for &(a, b) in &[(0.006, 0.004), (0.002, 0.009), (0.008, 0.003)] {
+            for &(xi_x, xi_y, phi) in &[
+                (1e-5, 0.0, 0.0),
+                (1e-3, -2e-3, 0.5),
+                (-4e-3, 1e-3, -2.0),
+                (0.05, 0.02, 1.3),
+            ] {
+                let c = Creepage { xi_x, xi_y, phi };
+                let f = full.solve(a, b, &c, 9e4, 0.35, 8.2e10, 0.28).clone();
+                let l = lean.solve_forces(a, b, &c, 9e4, 0.35, 8.2e10, 0.28);
+                assert_eq!(f.fx.to_bits(), l.fx.to_bits());
+                assert_eq!(f.fy.to_bits(), l.fy.to_bits());
+                assert_eq!(f.mz.to_bits(), l.mz.to_bits());
+                assert!(!f.forces_only && l.forces_only);
+                assert_eq!(full.slip_cells(), lean.slip_cells());
+            }
+        }
     }
 }

@@ -290,6 +290,13 @@ impl WearModel {
         {
             return;
         }
+        debug_assert!(
+            !patch.forces_only,
+            "a forces-only FASTSIM solution has no per-cell field"
+        );
+        if patch.forces_only {
+            return;
+        }
         let scale = factor * speed.abs() * dt / (2.0 * PI * r0);
         if !scale.is_finite() || scale <= 0.0 {
             return;
