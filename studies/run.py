@@ -158,18 +158,18 @@ def main(argv=None):
                   % (n_end, len(settings), cid, status, len(done), len(failed),
                      time.perf_counter() - t0), flush=True)
             if status == "done":
-                write_results(out, rows, settings, done, failed, defaults)
+                write_results(out, rows, settings, done, failed, defaults, a.length_scale)
     finally:
         client.close()
         if cluster is not None:
             cluster.close()
-    write_results(out, rows, settings, done, failed, defaults)
+    write_results(out, rows, settings, done, failed, defaults, a.length_scale)
     print("studies.run: %d done, %d failed, %.0f s; %s"
           % (len(done), len(failed), time.perf_counter() - t0, out / "summary.csv"), flush=True)
     return 1 if failed else 0
 
 
-def write_results(out, rows, settings, done, failed, defaults):
+def write_results(out, rows, settings, done, failed, defaults, length_scale=1.0):
     """Rewrites the result files from the finished cases (in the order of the table);
     ``defaults``: the FMU's start values of ``PARAM_COLUMNS`` (for the cells left empty)."""
     order = [r["case"] for r in rows if r["case"] in done]
@@ -177,12 +177,13 @@ def write_results(out, rows, settings, done, failed, defaults):
     for cid in order:
         start, _ = settings[cid]
         params[cid] = {p: start.get(p, defaults.get(p, "")) for p in PARAM_COLUMNS}
-    wheel_cols = ["case"] + PARAM_COLUMNS + ["wheel", "wear_area_mm2", "max_wear_depth_um",
+        params[cid]["length_scale"] = length_scale
+    wheel_cols = ["case"] + PARAM_COLUMNS + ["length_scale", "wheel", "wear_area_mm2", "max_wear_depth_um",
                   "max_wear_depth_s_w_mm", "max_wear_depth_zone", "max_qp", "max_qp_2m",
                   "max_unloading", "sd_mm", "sh_mm", "qr_mm", "sd_change_mm", "equivalent_conicity"]
     _write_csv(out / "summary.csv", wheel_cols,
                [dict(w, **params[c]) for c in order for w in done[c]["wheels"]])
-    case_cols = ["case"] + PARAM_COLUMNS + list(done[order[0]]["case_row"].keys())[1:] if order else ["case"]
+    case_cols = ["case"] + PARAM_COLUMNS + ["length_scale"] + list(done[order[0]]["case_row"].keys())[1:] if order else ["case"]
     _write_csv(out / "cases.csv", case_cols, [dict(done[c]["case_row"], **params[c]) for c in order])
     wear_rows = []
     for c in order:
