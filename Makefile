@@ -18,9 +18,16 @@
 #                 sweep) in parallel (one per core; CASES_ARGS="--jobs N") with a progress
 #                 bar and writes results/cases/summary.csv (hours: 48 runs); failed.csv
 #                 lists a case that failed (the others go on)
+#   make dask-cases -> the same 48 cases (studies/cases/paper.csv) as one Dask task each
+#                 through fmpy on the packaged FMU (python -m studies.run; a local cluster, or
+#                 DASK_ARGS="--scheduler tcp://host:8786"), then the report
+#                 (python -m studies.report): results/dask/report.md and report.html
 #
 # The Python virtual environment .venv (fmpy, numpy, scipy, matplotlib, pytest; pinned in
-# python_tests/requirements.txt) is created on demand; it is used only by tests and plots.
+# python_tests/requirements.txt; dask[distributed] for studies/, pinned in
+# studies/requirements.txt) is created on demand; it is used only by tests, plots and the
+# Dask runner. `make studies-venv` is the same environment (one set of pins for fmpy, numpy
+# and matplotlib, so the tests run the runner exactly as a user does).
 
 CARGO   ?= cargo
 PYTHON  ?= python3
@@ -30,7 +37,7 @@ FMU     := target/fmu/LocoTrackWear.fmu
 RUN_ARGS ?=
 RUN_DIR  ?= results/default_run
 
-.PHONY: all fmu xml run study cases accuracy test test-rust test-python venv bench clean cross-tools cross-check
+.PHONY: all fmu xml run study cases dask-cases studies-venv accuracy test test-rust test-python venv bench clean cross-tools cross-check
 
 all: fmu
 
@@ -72,6 +79,16 @@ study:
 cases:
 	$(CARGO) run --release -p fmu_build -- cases --out results/cases $(CASES_ARGS)
 
+# The paper's 48 cases on Dask (docs/running.md, "Load collectives on Dask"). DASK_CASES: any
+# case table; DASK_ARGS: "--workers N", "--scheduler ADDR", "--length-scale F", "--only ID,..".
+# The report is written even when a case failed (the run's exit status is kept).
+DASK_CASES ?= studies/cases/paper.csv
+DASK_DIR   ?= results/dask
+DASK_ARGS  ?=
+dask-cases: fmu venv
+	$(VPY) -m studies.run $(DASK_CASES) --out $(DASK_DIR) $(DASK_ARGS); rc=$$?; \
+	$(VPY) -m studies.report $(DASK_DIR) && exit $$rc
+
 # Accuracy table of the wheel/rail coupling (issue 10): every scheme/step against the explicit
 # coupling at 1.25e-5 s. ACCURACY_CASE="--guard" (default: the shortened R300 case with a worn
 # flange root, about 5 s simulated each) or ACCURACY_CASE="" (the full default case, hours);
@@ -92,9 +109,12 @@ accuracy:
 
 venv: $(VENV)/.installed
 
-$(VENV)/.installed: python_tests/requirements.txt
+studies-venv: venv
+
+$(VENV)/.installed: python_tests/requirements.txt studies/requirements.txt
 	$(PYTHON) -m venv $(VENV)
-	$(VENV)/bin/pip install --disable-pip-version-check -q -r python_tests/requirements.txt
+	$(VENV)/bin/pip install --disable-pip-version-check -q -r python_tests/requirements.txt \
+	  -r studies/requirements.txt
 	touch $@
 
 test: test-rust test-python
