@@ -241,3 +241,22 @@ def test_shared_pins_agree():
     shared = set(a) & set(b)
     assert {"fmpy", "numpy", "matplotlib"} <= shared
     assert {k: a[k] for k in shared} == {k: b[k] for k in shared}
+
+
+def test_existing_scheduler(fmu_path, tmp_path):
+    """--scheduler: the cases go to a cluster started elsewhere (here a 1-worker local cluster
+    of this process); a 0.7 s tangent case (11.7 m, past the 10 m fade-in) on rigid track."""
+    from dask.distributed import LocalCluster
+
+    table = tmp_path / "c.csv"
+    table.write_text("case,track.curve.radius,track.curve.superelevation,track.flexible,stop_time\n"
+                     "tangent,0,0,false,0.7\n")
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None) as cl:
+        p = subprocess.run([sys.executable, "-m", "studies.run", str(table), "--out", str(tmp_path / "r"),
+                            "--scheduler", cl.scheduler_address, "--fmu", fmu_path],
+                           cwd=ROOT, capture_output=True, text=True, timeout=300)
+        assert p.returncode == 0, p.stdout + p.stderr
+        assert "on %s (1 worker(s))" % cl.scheduler_address in p.stdout
+    rows = _rows(tmp_path / "r" / "summary.csv")
+    assert len(rows) == 8 and all(math.isfinite(float(r["max_unloading"])) for r in rows)
+    assert float(_rows(tmp_path / "r" / "cases.csv")[0]["stop_time_s"]) == 0.7

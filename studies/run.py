@@ -111,6 +111,7 @@ def main(argv=None):
 
     if a.scheduler:
         cluster, client = None, Client(a.scheduler)
+        _upload_package(client)
     else:
         n = a.workers or os.cpu_count() or 1
         # the workers' own "Compute Failed" logs are silenced: failures are reported below
@@ -167,6 +168,21 @@ def main(argv=None):
     print("studies.run: %d done, %d failed, %.0f s; %s"
           % (len(done), len(failed), time.perf_counter() - t0, out / "summary.csv"), flush=True)
     return 1 if failed else 0
+
+
+def _upload_package(client):
+    """Sends this ``studies`` package to the workers of an existing cluster (as a zip on their
+    ``sys.path``): they then need only the packages of studies/requirements.txt."""
+    import tempfile
+    import zipfile
+
+    pkg = pathlib.Path(__file__).resolve().parent
+    with tempfile.TemporaryDirectory() as tmp:
+        z = pathlib.Path(tmp) / "studies.zip"
+        with zipfile.ZipFile(z, "w") as f:
+            for p in sorted(pkg.glob("*.py")):
+                f.write(p, "studies/" + p.name)
+        client.upload_file(str(z))
 
 
 def write_results(out, rows, settings, done, failed, defaults, length_scale=1.0):
