@@ -92,6 +92,8 @@ def test_good_cases_have_finite_results(study):
         stop = 1090 * SCALE / (80 / 3.6)
         assert float(r["stop_time_s"]) == pytest.approx(stop)
         assert float(r["distance_m"]) == pytest.approx(80 / 3.6 * stop, rel=1e-6)
+        ends = [float(x) for x in r["section_ends_m"].split(";")]
+        assert ends == pytest.approx([SCALE * x for x in (50, 130, 930, 1010, 1090)], rel=1e-5)
         for c in ("max_floor_acc_z", "max_floor_acc_y", "max_rail_y_ws1_mm", "wall_s"):
             assert math.isfinite(float(r[c]))
     # flexible track: the rails move and roll and the gauge widens; rigid: they do not

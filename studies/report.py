@@ -87,7 +87,7 @@ def fig_wear_depth(cases, wear, out):
     n = len(groups)
     cols = min(n, 4)
     rows = math.ceil(n / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(4.2 * cols, 3.2 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(max(6.5, 4.2 * cols), 3.4 * rows), squeeze=False)
     for ax, (rad, g) in zip(axes.flat, groups.items()):
         for track, color in (("flexible", "C0"), ("rigid", "C3")):
             key = (track, "per_revolution") if (track, "per_revolution") in g else (track, "fixed")
@@ -119,7 +119,7 @@ def fig_wear_area(cases, wheels, out):
     n = len(groups)
     cols = min(n, 4)
     rows = math.ceil(n / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(4.5 * cols, 3.2 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(max(6.5, 4.5 * cols), 3.4 * rows), squeeze=False)
     variants = [("flexible", "per_revolution"), ("flexible", "fixed"),
                 ("rigid", "per_revolution"), ("rigid", "fixed")]
     for ax, (rad, g) in zip(axes.flat, groups.items()):
@@ -169,9 +169,15 @@ def fig_rail(cases, d, out):
     axes[0].set_ylabel("rail lateral\ndisplacement (mm)")
     axes[1].set_ylabel("rail roll (mrad)")
     axes[2].set_ylabel("gauge widening (mm)")
-    axes[2].set_xlabel("distance of the car body centre (m)")
+    axes[2].set_xlabel("distance of the car body centre (m); shaded: transitions, arc")
+    ends = [_num(e) for e in (cases[cid].get("section_ends_m") or "").split(";") if e]
     for ax in axes:
         ax.grid(alpha=0.3)
+        # layout sections: transitions light, the arc darker
+        if len(ends) == 5:
+            ax.axvspan(ends[0], ends[1], color="0.9", zorder=0)
+            ax.axvspan(ends[1], ends[2], color="0.8", zorder=0)
+            ax.axvspan(ends[2], ends[3], color="0.9", zorder=0)
     axes[0].legend(fontsize=8)
     axes[1].legend(fontsize=8)
     fig.suptitle("Under the leading wheelset: %s" % cid)

@@ -18,6 +18,8 @@ import zipfile
 
 import numpy as np
 
+from studies.cases import LAYOUT
+
 STEP = 1e-3  #: communication step (s), as ``fmu_build cases``
 FADE_IN = 10.0  #: m; maxima are taken after the irregularity fade-in, as ``fmu_build cases``
 FLANGE_SLOPE = 0.5  #: dr/ds from which the profile counts as flange (as ``fmu_build run``)
@@ -173,6 +175,9 @@ def run_case(case_id, start_values, stop_time, fmu_bytes):
         "max_rail_roll_ws1_mrad": 1e3 * max(amax("wheelset[1].left.rail_roll"), amax("wheelset[1].right.rail_roll")),
         "max_gauge_widening_ws1_mm": 1e3 * amax("wheelset[1].gauge_widening"),
         "wall_s": wall, "rtf": stop_time / max(wall, 1e-9),
+        # ends of the layout sections (m): tangent, transition, arc, transition, tangent
+        "section_ends_m": ";".join("%.6g" % x for x in np.cumsum(
+            [float(start_values.get(n, byname[n].start)) for n in LAYOUT])),
     }
     ts_names = ["vehicle.position", "wheelset[1].left.rail_y", "wheelset[1].right.rail_y",
                 "wheelset[1].left.rail_roll", "wheelset[1].right.rail_roll",
