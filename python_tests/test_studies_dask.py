@@ -54,8 +54,9 @@ def study(fmu_path, tmp_path_factory):
 def test_bad_case_reported_after_one_retry_and_others_finish(study):
     p = study["proc"]
     assert p.returncode == 1, p.stdout + p.stderr
-    failed = {r["case"]: r for r in _rows(study["out"] / "failed.csv")}
-    assert set(failed) == {"bad-speed", "bad-bool"}
+    rows = _rows(study["out"] / "failed.csv")
+    assert [r["case"] for r in rows] == ["bad-speed", "bad-bool"]  # in the order of the table
+    failed = {r["case"]: r for r in rows}
     # the FMU's own message reaches the report; the task ran twice
     assert failed["bad-speed"]["attempts"] == "2"
     assert "vehicle.speed = 500 is outside its range" in failed["bad-speed"]["error"]

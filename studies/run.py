@@ -215,7 +215,8 @@ def write_results(out, rows, settings, done, failed, defaults, length_scale=1.0)
             names = list(ts)
             _write_csv(p, names, [dict(zip(names, vals)) for vals in zip(*[ts[n] for n in names])])
     _write_csv(out / "failed.csv", ["case", "attempts", "error"],
-               [{"case": c, "attempts": n, "error": e} for c, (n, e) in failed.items()])
+               [{"case": r["case"], "attempts": failed[r["case"]][0], "error": failed[r["case"]][1]}
+                for r in rows if r["case"] in failed])
 
 
 if __name__ == "__main__":
