@@ -27,6 +27,7 @@ import os
 import pathlib
 import sys
 import time
+import uuid
 
 from studies.cases import case_settings, read_table
 
@@ -127,12 +128,14 @@ def main(argv=None):
     try:
         fmu_future = client.scatter(fmu_bytes, broadcast=True)
         attempts, futures = {}, {}
+        # task keys unique to this run: a shared scheduler may hold another study's same ids
+        run_token = uuid.uuid4().hex[:8]
 
         def submit(cid):
             attempts[cid] = attempts.get(cid, 0) + 1
             start, stop = settings[cid]
             f = client.submit(run_case, cid, start, stop, fmu_future, pure=False,
-                              key="case-%s-%d" % (cid, attempts[cid]))
+                              key="case-%s-%d-%s" % (cid, attempts[cid], run_token))
             futures[f.key] = cid
             return f
 
