@@ -100,29 +100,6 @@ macro_rules! sym {
     }};
 }
 
-pub type InstantiateFn = unsafe extern "C" fn(
-    Fmi2String,
-    Fmi2Type,
-    Fmi2String,
-    Fmi2String,
-    *const Fmi2CallbackFunctions,
-    Fmi2Boolean,
-    Fmi2Boolean,
-) -> Fmi2Component;
-pub type SetupFn =
-    unsafe extern "C" fn(Fmi2Component, Fmi2Boolean, f64, f64, Fmi2Boolean, f64) -> Fmi2Status;
-pub type CompFn = unsafe extern "C" fn(Fmi2Component) -> Fmi2Status;
-pub type FreeFn = unsafe extern "C" fn(Fmi2Component);
-pub type DoStepFn = unsafe extern "C" fn(Fmi2Component, f64, f64, Fmi2Boolean) -> Fmi2Status;
-pub type GetRealFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut f64) -> Fmi2Status;
-pub type GetIntFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut i32) -> Fmi2Status;
-pub type SetRealFn =
-    unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const f64) -> Fmi2Status;
-pub type SetIntFn =
-    unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const i32) -> Fmi2Status;
-pub type SetStringFn =
-    unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const Fmi2String) -> Fmi2Status;
-
 /// The loaded FMU binary and the entry points the runner uses.
 pub struct Fmu {
     _lib: Lib,
@@ -139,7 +116,7 @@ pub struct Fmu {
     pub set_int: SetIntFn,
     /// fmi2SetBoolean (fmi2Boolean is a C int, the same signature as fmi2SetInteger).
     pub set_bool: SetIntFn,
-    pub set_string: SetStringFn,
+    pub set_string: SetStrFn,
 }
 
 impl Fmu {
@@ -159,7 +136,7 @@ impl Fmu {
             set_real: sym!(lib, "fmi2SetReal", SetRealFn),
             set_int: sym!(lib, "fmi2SetInteger", SetIntFn),
             set_bool: sym!(lib, "fmi2SetBoolean", SetIntFn),
-            set_string: sym!(lib, "fmi2SetString", SetStringFn),
+            set_string: sym!(lib, "fmi2SetString", SetStrFn),
             _lib: lib,
         })
     }

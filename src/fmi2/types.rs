@@ -65,3 +65,58 @@ pub struct Fmi2CallbackFunctions {
     pub step_finished: Option<Fmi2StepFinished>,
     pub component_environment: Fmi2ComponentEnvironment,
 }
+
+// ---- Function-pointer types of the entry points (fmi2FunctionTypes.h), for code that loads
+// the library (the C-ABI tests, `fmu_build`'s runner) ----
+
+pub type InstantiateFn = unsafe extern "C" fn(
+    Fmi2String,
+    Fmi2Type,
+    Fmi2String,
+    Fmi2String,
+    *const Fmi2CallbackFunctions,
+    Fmi2Boolean,
+    Fmi2Boolean,
+) -> Fmi2Component;
+pub type SetupFn =
+    unsafe extern "C" fn(Fmi2Component, Fmi2Boolean, f64, f64, Fmi2Boolean, f64) -> Fmi2Status;
+pub type CompFn = unsafe extern "C" fn(Fmi2Component) -> Fmi2Status;
+pub type FreeFn = unsafe extern "C" fn(Fmi2Component);
+pub type DoStepFn = unsafe extern "C" fn(Fmi2Component, f64, f64, Fmi2Boolean) -> Fmi2Status;
+pub type GetRealFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut f64) -> Fmi2Status;
+pub type SetRealFn =
+    unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const f64) -> Fmi2Status;
+pub type GetIntFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut i32) -> Fmi2Status;
+pub type SetIntFn =
+    unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const i32) -> Fmi2Status;
+pub type GetStrFn =
+    unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut Fmi2String) -> Fmi2Status;
+pub type SetStrFn =
+    unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const Fmi2String) -> Fmi2Status;
+pub type GetStateFn = unsafe extern "C" fn(Fmi2Component, *mut Fmi2FmuState) -> Fmi2Status;
+pub type SetStateFn = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState) -> Fmi2Status;
+pub type SerSizeFn = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut usize) -> Fmi2Status;
+pub type SerFn =
+    unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut c_char, usize) -> Fmi2Status;
+pub type DeSerFn =
+    unsafe extern "C" fn(Fmi2Component, *const c_char, usize, *mut Fmi2FmuState) -> Fmi2Status;
+pub type StatusFn = unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut i32) -> Fmi2Status;
+pub type RealStatusFn = unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut f64) -> Fmi2Status;
+pub type DebugFn =
+    unsafe extern "C" fn(Fmi2Component, Fmi2Boolean, usize, *const Fmi2String) -> Fmi2Status;
+pub type StrFn = unsafe extern "C" fn() -> *const c_char;
+pub type StrStatusFn =
+    unsafe extern "C" fn(Fmi2Component, Fmi2StatusKind, *mut Fmi2String) -> Fmi2Status;
+pub type DirDerFn = unsafe extern "C" fn(
+    Fmi2Component,
+    *const u32,
+    usize,
+    *const u32,
+    usize,
+    *const f64,
+    *mut f64,
+) -> Fmi2Status;
+pub type InDerFn =
+    unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const i32, *const f64) -> Fmi2Status;
+pub type OutDerFn =
+    unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const i32, *mut f64) -> Fmi2Status;
