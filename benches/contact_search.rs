@@ -3,13 +3,15 @@
 //! Plain `fn main` (harness = false): times `WheelRailGeometry::search` with
 //! `std::time::Instant` over many calls on the default S1002 / UIC60 pair, for a tread-only case,
 //! a two-point (tread + flange root) case and a yawed, rolled wheelset on a displaced rail, and prints
-//! the mean time per call per wheel. Run with `cargo bench --bench contact_search`.
+//! the mean time per call per wheel, with the lobe search (`contact.normal_law` 0 and 1) and the
+//! Kik-Piotrowski zones (2), the ratio of the two measured in the same run. Run with
+//! `cargo bench --bench contact_search`.
 
 use locotrackwear::contact::geometry::WheelRailGeometry;
 use locotrackwear::contact::profile::{RailProfile, WheelProfile};
 use locotrackwear::contact::{ContactSet, RailPose, WheelsetPose};
 use locotrackwear::frame::Side;
-use locotrackwear::params::{ContactParams, TrackParams};
+use locotrackwear::params::{ContactParams, TrackParams, NORMAL_LAW_KIK_PIOTROWSKI};
 use std::hint::black_box;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -72,8 +74,26 @@ fn main() {
             rail_displaced,
         ),
     ];
+    let kp = WheelRailGeometry::new(
+        g.rail().clone(),
+        &w,
+        &ContactParams {
+            normal_law: NORMAL_LAW_KIK_PIOTROWSKI,
+            ..ContactParams::default()
+        },
+        &TrackParams::default(),
+        0.625,
+    )
+    .expect("geometry");
     let mut out = ContactSet::default();
-    for (name, ws, rp) in cases {
+    let mut zhai_ns = [0.0; 3];
+    for (case, (name, ws, rp)) in cases.iter().chain(cases.iter()).enumerate() {
+        let (g, law) = if case < 3 {
+            (&g, "")
+        } else {
+            (&kp, ", Kik-Piotrowski zones")
+        };
+        let (ws, rp) = (*ws, *rp);
         let n = 200_000;
         for _ in 0..1000 {
             g.search(Side::Left, &w, black_box(&ws), &rp, &mut out);
@@ -86,10 +106,16 @@ fn main() {
             g.search(Side::Left, &w, black_box(&p), black_box(&rp), &mut out);
             count += out.count;
         }
-        let dt = t0.elapsed().as_secs_f64();
+        let ns = t0.elapsed().as_secs_f64() / n as f64 * 1e9;
+        let ratio = if case < 3 {
+            zhai_ns[case] = ns;
+            String::new()
+        } else {
+            format!(", {:.2}x the lobe search", ns / zhai_ns[case - 3])
+        };
         println!(
-            "contact search [{name}]: {:.0} ns per call per wheel ({:.2} contacts per wheel)",
-            dt / n as f64 * 1e9,
+            "contact search [{name}{law}]: {ns:.0} ns per call per wheel ({:.2} contacts per \
+             wheel){ratio}",
             count as f64 / n as f64
         );
     }

@@ -8,7 +8,7 @@ use locotrackwear::contact::geometry::{GapMinimum, WheelRailGeometry};
 use locotrackwear::contact::profile::{ProfileError, RailProfile, WheelProfile};
 use locotrackwear::contact::{ContactSet, RailPose, WheelsetPose};
 use locotrackwear::frame::Side;
-use locotrackwear::params::{ContactParams, TrackParams};
+use locotrackwear::params::{ContactParams, TrackParams, NORMAL_LAW_KIK_PIOTROWSKI};
 use std::path::PathBuf;
 
 /// A reference file of `tests/data/` (sources and licences: `tests/data/README.md`).
@@ -43,6 +43,17 @@ fn default_geometry() -> (WheelRailGeometry, WheelProfile) {
         0.625,
     )
     .unwrap();
+    (g, w)
+}
+
+/// The default pair with the Kik-Piotrowski zones (`contact.normal_law = 2`).
+fn kik_piotrowski_geometry() -> (WheelRailGeometry, WheelProfile) {
+    let (w, r) = default_pair();
+    let c = ContactParams {
+        normal_law: NORMAL_LAW_KIK_PIOTROWSKI,
+        ..ContactParams::default()
+    };
+    let g = WheelRailGeometry::new(r, &w, &c, &TrackParams::default(), 0.625).unwrap();
     (g, w)
 }
 
@@ -769,15 +780,18 @@ fn rail_pose_is_consistent_with_wheelset_pose() {
     }
 }
 
-/// Resultant Hertz-law normal force direction sum `sum pen^1.5 n` (track frame y, z) of one
-/// wheel at lateral position `y`, lowered 0.1 mm below its touching height.
-fn resultant(
+/// Resultant normal force direction sum (track frame y, z) of one wheel at lateral position
+/// `y`, lowered `depth` below its touching height: `sum pen^1.5 n` (the Hertz-type laws'
+/// shape), or with the Kik-Piotrowski zones `sum N n` of the patches' forces; and the number
+/// of contacts.
+fn resultant_at(
     g: &WheelRailGeometry,
     w: &WheelProfile,
     side: Side,
     rail: &RailPose,
     y: f64,
-) -> [f64; 2] {
+    depth: f64,
+) -> ([f64; 2], usize) {
     let ws0 = WheelsetPose {
         y,
         z: 0.0,
@@ -786,19 +800,23 @@ fn resultant(
     };
     let (_, dz) = g.rigid_contact(side, w, &ws0, rail).unwrap();
     let ws = WheelsetPose {
-        z: dz - 1e-4,
+        z: dz - depth,
         ..ws0
     };
     let mut set = ContactSet::default();
     g.search(side, w, &ws, rail, &mut set);
     let mut f = [0.0, 0.0];
     for c in set.as_slice() {
-        let n = c.penetration.powf(1.5);
+        let n = if c.semi_hertz.normal > 0.0 {
+            c.semi_hertz.normal
+        } else {
+            c.penetration.powf(1.5)
+        };
         let (sd, cd) = c.angle.sin_cos();
         f[0] += n * (-side.sigma() * sd);
         f[1] += n * cd;
     }
-    f
+    (f, set.count)
 }
 
 /// Largest relative change of the resultant between neighbouring positions `y0 + k dy`.
@@ -811,11 +829,28 @@ fn largest_jump(
     dy: f64,
     n: usize,
 ) -> (f64, f64) {
-    let mut prev = resultant(g, w, side, rail, y0);
+    largest_jump_at(g, w, side, rail, y0, dy, n, 1e-4)
+}
+
+/// [`largest_jump`] at `depth` below the touching height; panics where the wheel has no
+/// contact (the resultant would be zero).
+#[allow(clippy::too_many_arguments)]
+fn largest_jump_at(
+    g: &WheelRailGeometry,
+    w: &WheelProfile,
+    side: Side,
+    rail: &RailPose,
+    y0: f64,
+    dy: f64,
+    n: usize,
+    depth: f64,
+) -> (f64, f64) {
+    let mut prev = resultant_at(g, w, side, rail, y0, depth).0;
     let (mut worst, mut at) = (0.0, y0);
     for k in 1..=n {
         let y = y0 + k as f64 * dy;
-        let f = resultant(g, w, side, rail, y);
+        let (f, count) = resultant_at(g, w, side, rail, y, depth);
+        assert!(count > 0, "no contact at y = {:.4} mm", y * 1e3);
         let d = ((f[0] - prev[0]).hypot(f[1] - prev[1])) / f[0].hypot(f[1]);
         if d > worst {
             worst = d;
@@ -855,6 +890,42 @@ fn normal_contact_is_continuous_across_flange_root_and_flank() {
             j2 > 0.0 && j025 < 0.3 * j2,
             "not continuous: {j025} vs {j2}"
         );
+    }
+}
+
+/// The Kik-Piotrowski zones are continuous in the pose from the tread over the flange root to
+/// the flank (wheelset 0..9 mm from the centre, 50 and 100 um below touching, centred rail and
+/// the displaced, rolled rail of the R300 arc): the wheel never loses its contact, and at the
+/// steepest place the largest change per 0.25 um stays well below the change per 2 um (a jump
+/// would stay; measured 0.13..0.36 of it). Before the zones' blends, the tread and flange-root
+/// zones merging at 5.17 mm made a 26 % jump, and a missed flank minimum at 7.65 mm (50 um)
+/// dropped the force to zero.
+#[test]
+fn kik_piotrowski_zones_are_continuous_from_tread_to_flank() {
+    let (g, w) = kik_piotrowski_geometry();
+    let side = Side::Left;
+    let sg = side.sigma();
+    for (ry, roll) in [(0.0, 0.0), (1.75e-3, 6.5e-3)] {
+        let rail = RailPose {
+            y: sg * ry,
+            z: 0.0,
+            roll: -sg * roll,
+        };
+        for depth in [0.05e-3, 0.1e-3] {
+            let (coarse, at) = largest_jump_at(&g, &w, side, &rail, rail.y, sg * 2e-6, 4500, depth);
+            let y0 = at - sg * 20e-6;
+            let (j2, _) = largest_jump_at(&g, &w, side, &rail, y0, sg * 2e-6, 20, depth);
+            let (j025, _) = largest_jump_at(&g, &w, side, &rail, y0, sg * 0.25e-6, 160, depth);
+            println!(
+                "rail {ry} m, {roll} rad, {depth} m below touching: steepest at {:.4} mm, \
+                 {coarse:.4} per 2 um, then {j2:.4} per 2 um and {j025:.4} per 0.25 um",
+                (at - rail.y) * 1e3
+            );
+            assert!(
+                j2 > 0.0 && j025 < 0.5 * j2,
+                "not continuous: {j025} vs {j2}"
+            );
+        }
     }
 }
 

@@ -86,13 +86,15 @@ fn hertz_law_gives_each_contact_the_force_of_its_own_ellipse() {
     }
 }
 
-/// Kik-Piotrowski: the lobes carry their semi-Hertzian patches' forces (at rest, without
+/// Kik-Piotrowski: the contacts carry their semi-Hertzian patches' forces (at rest, without
 /// damping, exactly on rigid track; the implicit coupling on flexible track scales the force
 /// as `delta^1.5` from the searched depth), FASTSIM gets the patch's ellipse, the static
-/// equilibrium holds, and the centred S1002 wheel on UIC60 1:40 shares its load between the
-/// tread and the second lobe near +8 mm that the Hertz laws leave almost unloaded.
+/// equilibrium holds, and the centred S1002 wheel on UIC60 1:40 touches in one connected
+/// patch (as CONTACT finds) that spans the tread minimum (s_w = -3.3 mm) and the
+/// nearly conformal band near +7.7 mm: its load centre lies between them, at least 2 mm
+/// from the tread minimum (a patch of the tread alone would centre on it).
 #[test]
-fn kik_piotrowski_lobes_carry_their_patch_forces() {
+fn kik_piotrowski_patch_spans_the_conformal_tread() {
     for flexible in [false, true] {
         let (_, sim, load) = settled_sim(NORMAL_LAW_KIK_PIOTROWSKI, flexible);
         assert!(
@@ -102,32 +104,22 @@ fn kik_piotrowski_lobes_carry_their_patch_forces() {
         for ws in 0..4 {
             for side in [Side::Left, Side::Right] {
                 let wc = sim.wheel_contact(ws, side);
-                assert_eq!(wc.count, 2, "flexible={flexible} ws {ws}: {wc:?}");
-                let (mut tread, mut second) = (0.0, 0.0);
-                for c in &wc.contacts[..wc.count] {
-                    let sh = c.point.semi_hertz;
-                    assert!(sh.normal > 0.0 && sh.area > 0.0);
-                    let tol = if flexible { 2e-3 } else { 1e-12 };
-                    assert!(
-                        (c.normal / sh.normal - 1.0).abs() < tol,
-                        "{} vs {}",
-                        c.normal,
-                        sh.normal
-                    );
-                    let f = (c.normal / sh.normal).cbrt();
-                    assert!((c.a / (sh.a * f) - 1.0).abs() < 1e-12);
-                    assert!((c.b / (sh.b * f) - 1.0).abs() < 1e-12);
-                    if c.point.s_wheel < 0.0 {
-                        tread += c.normal;
-                    } else {
-                        second += c.normal;
-                    }
-                }
-                let share = second / (tread + second);
+                assert_eq!(wc.count, 1, "flexible={flexible} ws {ws}: {wc:?}");
+                let c = &wc.contacts[0];
+                let sh = c.point.semi_hertz;
+                assert!(sh.normal > 0.0 && sh.area > 0.0);
+                let tol = if flexible { 2e-3 } else { 1e-12 };
                 assert!(
-                    share > 0.2 && share < 0.5,
-                    "ws {ws} {side:?}: second lobe {share}"
+                    (c.normal / sh.normal - 1.0).abs() < tol,
+                    "{} vs {}",
+                    c.normal,
+                    sh.normal
                 );
+                let f = (c.normal / sh.normal).cbrt();
+                assert!((c.a / (sh.a * f) - 1.0).abs() < 1e-12);
+                assert!((c.b / (sh.b * f) - 1.0).abs() < 1e-12);
+                let s = c.point.s_wheel;
+                assert!(s > -1.3e-3 && s < 7.7e-3, "ws {ws} {side:?}: centre {s}");
             }
         }
     }

@@ -79,6 +79,37 @@
 //! stiffness) where the lobe split gives 122..127 kN (rigid track 122..127 kN).
 //! At most [`MAX_CONTACTS`] lobes are kept (the largest effective penetrations), in `s_w` order.
 //!
+//! # Kik-Piotrowski zones (`contact.normal_law = 2`)
+//! With the semi-Hertzian law the contacts come from whole penetration zones instead of lobes
+//! sharing cols. Minima are found by the gap's slope (a sign change between two samples, or
+//! a fall and rise of the cubic Hermite interpolant of two samples confirmed by one more; the
+//! refinement margin grows with `1 + z_r'^2`, since in `s_w` a steep flank's gap curves that
+//! much more). A *zone* is a run of penetrating minima joined by penetrating cols. Each
+//! minimum `k` has a *basin* (the strips up to the shallowest strip towards each neighbour)
+//! and a virtual-penetration floor `(1 - eps) D_k` (`eps` = 0.55): `D_k` is its depth
+//! `delta_k`, raised towards a deeper neighbour's `D_j` as the col `c` between them rises,
+//! `D_k = delta_k + (D_j - delta_k) min(1, c / ((1 - eps) D_j))`, so two zones that merge
+//! keep their floors (each its own at `c = 0`) and a shallow lobe whose col is above its
+//! neighbour's floor shares that floor, as one Kik-Piotrowski region would. The zone is
+//! sampled on [`ZONE_STRIPS`] strips between the points where the outermost minima's
+//! penetration falls to their floors (Illinois to 10 nm); a strip's virtual interpenetration
+//! is `f = pen - floor` of its basin, its longitudinal half-length `L = sqrt(f / A)`,
+//! `A = cos(angle) / (2 R)`. A basin's depth is the larger of its minimum's and its deepest
+//! strip's (where the search saw one of two close minima). Its pressure amplitude
+//! `p0 / L0 = pi E* delta_k / I_k` follows from the elastic approach at its deepest points
+//! (the centre of its points within 5 % of `delta_k`), `I_k` the displacement integral of
+//! the strips of the basins linked with it; the link of two neighbouring basins grows from 0
+//! (col not penetrating) to 1 (col above the higher floor), and each basin's amplitude is the
+//! mean of the linked basins' own, weighted by link and prominence (the depth above the
+//! higher col over `eps D`). Every one of these blends is continuous in the pose, so the
+//! force does not jump when two zones merge, a minimum appears or merges into a col, or two
+//! minima swap being the deepest (the checks in `tests/contact_geometry.rs`). A contact is
+//! a run of strips with `f > 0` (a connected part of the virtual patch): its normal force
+//! `sum (pi / 2) (p0 / L0) h L^2`, its point the load centroid, its angle the direction of
+//! the summed strip normals (weighted by load), its penetration the largest in it, and for
+//! FASTSIM the ellipse of the same area with `a` the largest `L`. Separate zones do not
+//! interact elastically.
+//!
 //! Per contact:
 //! - `penetration = -g` (its share, above, for lobes of one zone), `gamma` the contact angle
 //!   in the rail frame;
@@ -94,12 +125,13 @@
 //! the tables allow (beyond ~85 degrees) is not represented; minima at the ends of the scanned
 //! band (edge contact) are not reported by `search` (only by `min_gap`).
 
-use super::kik_piotrowski::{self, SemiHertzPatch, StripGap};
+use super::kik_piotrowski::{self, SemiHertzPatch};
 use super::profile::{RailProfile, WheelProfile};
 use super::{ContactPoint, ContactSet, RailPose, WheelsetPose, MAX_CONTACTS};
 use crate::frame::Side;
 use crate::params::{ContactParams, TrackParams, NORMAL_LAW_KIK_PIOTROWSKI};
 use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
 
 /// Scan step of the gap along `s_w` (m).
 pub const SCAN_STEP: f64 = 1.0e-3;
@@ -131,53 +163,39 @@ pub struct WheelRailGeometry {
     semi_hertz: Option<f64>,
 }
 
-/// Strips of a Kik-Piotrowski patch (see [`WheelRailGeometry::lobe_strips`]).
-const SEMI_HERTZ_STRIPS: usize = 24;
+/// Strips of the Kik-Piotrowski patch of one penetration zone.
+const ZONE_STRIPS: usize = 20;
 
-/// The sampled gap across one lobe (strip centres, widths, separation above the minimum,
-/// rail-frame surface points), its full depth and rolling-direction curvature.
+/// The sampled gap across one penetration zone (see [`WheelRailGeometry::zone_contacts`]):
+/// per strip its wheel coordinate, arc length along the rail surface, width, virtual
+/// interpenetration `f`, longitudinal half-length `L`, penetration and track-frame angle.
 #[derive(Debug, Clone, Copy, Default)]
-struct LobeStrips {
-    y: [f64; SEMI_HERTZ_STRIPS],
-    h: [f64; SEMI_HERTZ_STRIPS],
-    dg: [f64; SEMI_HERTZ_STRIPS],
-    pts: [(f64, f64); SEMI_HERTZ_STRIPS],
-    y0: f64,
-    delta: f64,
-    curv_long: f64,
+struct ZoneStrips {
+    s: [f64; ZONE_STRIPS],
+    y: [f64; ZONE_STRIPS],
+    h: [f64; ZONE_STRIPS],
+    f: [f64; ZONE_STRIPS],
+    l: [f64; ZONE_STRIPS],
+    pen: [f64; ZONE_STRIPS],
+    angle: [f64; ZONE_STRIPS],
+    pts: [(f64, f64); ZONE_STRIPS],
+    /// index of the zone's minimum whose basin the strip lies in
+    basin: [u8; ZONE_STRIPS],
+    /// rolling-direction relative curvature `A = cos(angle) / (2 R)` (1/m)
+    curv: [f64; ZONE_STRIPS],
 }
 
-impl LobeStrips {
-    fn gap(&self) -> StripGap<'_> {
-        StripGap {
-            y: &self.y,
-            h: &self.h,
-            dg: &self.dg,
-            y0: self.y0,
-            curv_long: self.curv_long,
+impl ZoneStrips {
+    /// Arc-length coordinate of the wheel point `v` inside the zone (by its chord to the
+    /// nearest strip sample on its left, or to the first strip).
+    fn arc_of(&self, v: &Sample) -> f64 {
+        let j = self.s.iter().rposition(|&s| s <= v.s).unwrap_or(0);
+        let d = (v.u - self.pts[j].0).hypot(v.zr - self.pts[j].1);
+        if v.s < self.s[j] {
+            self.y[j] - d
+        } else {
+            self.y[j] + d
         }
-    }
-
-    /// Surface displacement at the rail-frame point `q` per newton of this lobe's pressure
-    /// `patch` (m/N): `(1 / (pi E*)) int int p / r dA / N`, the strips at their distance to `q`.
-    fn influence(&self, patch: &SemiHertzPatch, q: (f64, f64), e_star: f64) -> f64 {
-        let f0 = kik_piotrowski::EPSILON * self.delta;
-        let (mut w, mut l2) = (0.0, 0.0);
-        for i in 0..SEMI_HERTZ_STRIPS {
-            let f = f0 - self.dg[i];
-            if f <= 0.0 {
-                continue;
-            }
-            let l = (f / self.curv_long).sqrt();
-            let r = (self.pts[i].0 - q.0).hypot(self.pts[i].1 - q.1);
-            w += self.h[i] * kik_piotrowski::strip_kernel(l, r);
-            l2 += self.h[i] * l * l;
-        }
-        if l2 <= 0.0 || patch.normal <= 0.0 {
-            return 0.0;
-        }
-        // N = (pi / 2) (p0 / L0) int L^2 dy; the displacement (1 / (pi E*)) (p0 / L0) w
-        w / (std::f64::consts::PI * e_star * 0.5 * std::f64::consts::PI * l2)
     }
 }
 
@@ -221,15 +239,21 @@ struct Sample {
     /// rail height and slope at u
     zr: f64,
     zr1: f64,
+    /// wheel circle radius at s (m)
+    big_r: f64,
 }
 
-/// Streaming detection of local minima over ordered samples.
+/// Streaming detection of local minima over ordered samples: by value (a sample lower than
+/// both neighbours) or, with `by_slope`, by the gap's slope (see the module doc).
 struct Stream {
     count: usize,
     p0: Option<Sample>,
     p1: Option<Sample>,
     ridge: f64,
     global: Option<Sample>,
+    by_slope: bool,
+    /// A minimum was found between `p0` and `p1` (`by_slope`).
+    found_01: bool,
 }
 
 impl Stream {
@@ -246,6 +270,10 @@ impl Stream {
         if self.global.is_none_or(|g| p2.g < g.g) {
             self.global = Some(p2);
         }
+        if self.by_slope {
+            self.push_by_slope(geo, fr, wheel, cands, refine_below, p2);
+            return;
+        }
         if let (Some(p0), Some(p1)) = (self.p0, self.p1) {
             if p1.g <= p0.g && p1.g < p2.g && self.count < MAX_CANDIDATES {
                 let v = if p1.g < refine_below {
@@ -253,16 +281,69 @@ impl Stream {
                 } else {
                     p1
                 };
-                if self.global.is_none_or(|g| v.g < g.g) {
-                    self.global = Some(v);
-                }
-                cands[self.count] = (v, self.ridge);
-                self.count += 1;
-                self.ridge = f64::NEG_INFINITY;
+                self.record(cands, v);
             }
             self.ridge = self.ridge.max(p1.g);
         }
         self.p0 = self.p1;
+        self.p1 = Some(p2);
+    }
+
+    #[inline]
+    fn record(&mut self, cands: &mut [(Sample, f64); MAX_CANDIDATES], v: Sample) {
+        if self.global.is_none_or(|g| v.g < g.g) {
+            self.global = Some(v);
+        }
+        cands[self.count] = (v, self.ridge);
+        self.count += 1;
+        self.ridge = f64::NEG_INFINITY;
+    }
+
+    fn push_by_slope(
+        &mut self,
+        geo: &WheelRailGeometry,
+        fr: &Frame,
+        wheel: &WheelProfile,
+        cands: &mut [(Sample, f64); MAX_CANDIDATES],
+        refine_below: f64,
+        p2: Sample,
+    ) {
+        let mut found_12 = false;
+        if let Some(p1) = self.p1 {
+            // the margin grows with the slope of the surfaces: in s_w the gap of a steep
+            // flank curves by about 1 + z_r'^2 times more than on the tread
+            let below = |p: &Sample| refine_below * (1.0 + p.zr1 * p.zr1);
+            let refine_below = below(&p1).max(below(&p2));
+            let bracket = geo.minimum_bracket(fr, wheel, &p1, &p2, refine_below);
+            found_12 = bracket.is_some();
+            // a sample lower than both neighbours with no minimum found on either side of it
+            // (the slope and the interpolant missed it): refined within its neighbours
+            let by_value = self
+                .p0
+                .filter(|p0| !self.found_01 && !found_12 && p1.g <= p0.g && p1.g < p2.g);
+            self.ridge = self.ridge.max(p1.g);
+            let cand = match (bracket, by_value) {
+                (Some((lo, hi)), _) => {
+                    let low = if hi.g < lo.g { hi } else { lo };
+                    Some(if low.g < refine_below {
+                        geo.refine(fr, wheel, lo, low, hi)
+                    } else {
+                        low
+                    })
+                }
+                (None, Some(p0)) => Some(if p1.g < refine_below {
+                    geo.refine(fr, wheel, p0, p1, p2)
+                } else {
+                    p1
+                }),
+                (None, None) => None,
+            };
+            if let Some(v) = cand.filter(|_| self.count < MAX_CANDIDATES) {
+                self.record(cands, v);
+            }
+        }
+        self.p0 = self.p1;
+        self.found_01 = found_12;
         self.p1 = Some(p2);
     }
 }
@@ -275,6 +356,47 @@ pub struct GapMinimum {
     pub s_rail: f64,
     /// Normal gap (m), negative = penetration.
     pub gap: f64,
+}
+
+/// Effective depths, virtual-penetration floors and basin links of one zone's minima
+/// (depths `delta`, col penetrations `col[k]` between minima `k - 1` and `k`): a minimum takes
+/// on its neighbour's depth `D` as the col between them rises from 0 to the neighbour's floor
+/// `(1 - eps) D`; the link of two neighbouring basins grows from 0 (col not penetrating) to 1
+/// (col above the higher floor). See the module doc ("Kik-Piotrowski zones").
+#[allow(clippy::type_complexity)]
+fn basin_floors(
+    delta: &[f64],
+    col: &[f64],
+    eps: f64,
+) -> (
+    [f64; MAX_CANDIDATES],
+    [f64; MAX_CANDIDATES],
+    [f64; MAX_CANDIDATES],
+) {
+    let m = delta.len();
+    let mut depth = [0.0; MAX_CANDIDATES];
+    depth[..m].copy_from_slice(delta);
+    for _ in 0..m {
+        for k in 0..m {
+            let mut d = depth[k];
+            for (j, c) in [(k.wrapping_sub(1), col[k]), (k + 1, col[(k + 1) % m])] {
+                if j < m && depth[j] > delta[k] {
+                    let t = (c / ((1.0 - eps) * depth[j])).min(1.0);
+                    d = d.max(delta[k] + (depth[j] - delta[k]) * t);
+                }
+            }
+            depth[k] = d;
+        }
+    }
+    let mut floor = [0.0; MAX_CANDIDATES];
+    let mut link = [0.0; MAX_CANDIDATES];
+    for k in 0..m {
+        floor[k] = (1.0 - eps) * depth[k];
+    }
+    for k in 1..m {
+        link[k] = (col[k] / floor[k - 1].max(floor[k])).min(1.0);
+    }
+    (depth, floor, link)
 }
 
 impl WheelRailGeometry {
@@ -518,6 +640,7 @@ impl WheelRailGeometry {
             p_z,
             zr,
             zr1,
+            big_r,
         }
     }
 
@@ -614,6 +737,57 @@ impl WheelRailGeometry {
         }
     }
 
+    /// The bracket `[lo, hi]` (slope of the gap falling at `lo`, rising at `hi`) of a local
+    /// minimum of the gap between two consecutive samples, if there is one: where the slope
+    /// changes sign between them, or, where it does not, where the cubic Hermite interpolant
+    /// of their values and slopes has a falling part inside and a sample there confirms it
+    /// (a col and a minimum between two samples). Only intervals that come below `below`
+    /// are examined for the second kind.
+    fn minimum_bracket(
+        &self,
+        fr: &Frame,
+        wheel: &WheelProfile,
+        p1: &Sample,
+        p2: &Sample,
+        below: f64,
+    ) -> Option<(Sample, Sample)> {
+        if p1.f < 0.0 && p2.f >= 0.0 {
+            return Some((*p1, *p2));
+        }
+        if (p1.f < 0.0) != (p2.f < 0.0) || p1.g.min(p2.g) >= below {
+            return None;
+        }
+        // p'(t) = A t^2 + B t + C on t in (0, 1)
+        let len = p2.s - p1.s;
+        let (g0, g1, d0, d1) = (p1.g, p2.g, p1.f * len, p2.f * len);
+        let qa = 6.0 * (g0 - g1) + 3.0 * (d0 + d1);
+        let qb = 6.0 * (g1 - g0) - 4.0 * d0 - 2.0 * d1;
+        let qc = d0;
+        let disc = qb * qb - 4.0 * qa * qc;
+        if qa == 0.0 || disc <= 0.0 {
+            return None;
+        }
+        let r = disc.sqrt();
+        let (t1, t2) = {
+            let (x, y) = ((-qb - r) / (2.0 * qa), (-qb + r) / (2.0 * qa));
+            (x.min(y), x.max(y))
+        };
+        if !(t1 > 0.0 && t2 < 1.0) {
+            return None;
+        }
+        // the interpolant falls between its two stationary points when both ends rise, and
+        // rises there when both fall: a sample between them with a falling slope brackets the
+        // minimum with the rising end (or the rising slope with the falling start)
+        let m = self.sample(fr, wheel, p1.s + 0.5 * (t1 + t2) * len);
+        if p1.f >= 0.0 && m.f < 0.0 {
+            Some((m, *p2))
+        } else if p1.f < 0.0 && m.f >= 0.0 {
+            Some((*p1, m))
+        } else {
+            None
+        }
+    }
+
     /// Scans the gap and fills `cands` with refined interior local minima (in `s` order) and
     /// their ridge (largest sampled gap between it and the previous minimum). Returns the count
     /// and the smallest sample overall (boundaries included).
@@ -642,6 +816,8 @@ impl WheelRailGeometry {
             p1: None,
             ridge: f64::NEG_INFINITY,
             global: None,
+            by_slope: self.semi_hertz.is_some(),
+            found_01: false,
         };
         st.push(
             self,
@@ -790,16 +966,17 @@ impl WheelRailGeometry {
         // ~100 1/m at the gauge corner: 12.5 um for h = 1 mm); margin x4
         let margin = 4.0 * 100.0 * 0.125 * self.scan_step * self.scan_step;
         let (n, _) = self.minima(&fr, wheel, &mut c, margin, skip_above);
-        // lobes: the penetrating minima; every penetrating col between two of them is shared
-        // (see the module doc)
-        // each lobe with its depth and (Kik-Piotrowski, below) the bounds of its own part of
-        // the zone
-        let mut lobes = [(Sample::default(), 0.0f64, (0.0f64, 0.0f64)); MAX_CANDIDATES];
-        for i in 0..n {
-            lobes[i] = (c[i].0, (-c[i].0.g).max(0.0), (0.0, 0.0));
+        if let Some(e_star) = self.semi_hertz {
+            self.zone_contacts(side, &fr, wheel, &c[..n], e_star, out);
+            return;
         }
-        // Kik-Piotrowski: every lobe keeps its full depth, its patch ends at its bounds
-        for i in (1..n).filter(|_| self.semi_hertz.is_none()) {
+        // lobes: the penetrating minima with their depth; every penetrating col between two
+        // of them is shared (see the module doc)
+        let mut lobes = [(Sample::default(), 0.0f64); MAX_CANDIDATES];
+        for i in 0..n {
+            lobes[i] = (c[i].0, (-c[i].0.g).max(0.0));
+        }
+        for i in 1..n {
             let (pa, pb) = (-c[i - 1].0.g, -c[i].0.g);
             let dc = -c[i].1;
             if pa > 0.0 && pb > 0.0 && dc > 0.0 {
@@ -834,34 +1011,9 @@ impl WheelRailGeometry {
             k -= 1;
         }
         let mut cps = [ContactPoint::default(); MAX_CONTACTS];
-        for (cp, (v, eff, _)) in cps.iter_mut().zip(lobes.iter().take(k)) {
+        for (cp, (v, eff)) in cps.iter_mut().zip(lobes.iter().take(k)) {
             *cp = self.contact_point(side, &fr, wheel, v);
             cp.penetration = *eff;
-        }
-        if let Some(e_star) = self.semi_hertz {
-            // the bounds between the kept (penetrating) lobes only: a minimum that does not
-            // touch does not cut a patch
-            for i in 0..k {
-                let lo = if i > 0 {
-                    0.5 * (lobes[i - 1].0.s + lobes[i].0.s)
-                } else {
-                    f64::NEG_INFINITY
-                };
-                let hi = if i + 1 < k {
-                    0.5 * (lobes[i].0.s + lobes[i + 1].0.s)
-                } else {
-                    f64::INFINITY
-                };
-                lobes[i].2 = (lo, hi);
-            }
-            let curv_long = cps.map(|cp| 0.5 * cp.curv_wheel_long);
-            let mut patches = [(0.0, SemiHertzPatch::default()); MAX_CONTACTS];
-            let kept = &lobes[..k];
-            self.semi_hertz_lobes(&fr, wheel, kept, &curv_long[..k], e_star, &mut patches);
-            for (cp, (d, patch)) in cps.iter_mut().zip(patches).take(k) {
-                cp.penetration = d;
-                cp.semi_hertz = patch;
-            }
         }
         for cp in cps.iter().take(k) {
             if cp.penetration > 0.0 {
@@ -870,149 +1022,316 @@ impl WheelRailGeometry {
         }
     }
 
-    /// The strips of the Kik-Piotrowski patch of the lobe at sample `v` (its full depth
-    /// `-v.g`): the gap is followed from `v` outwards in half scan steps until it rises by the
-    /// virtual penetration `eps delta` above `v` or reaches `bounds` (halfway to the
-    /// neighbouring minima) or the profile ends, then sampled on [`SEMI_HERTZ_STRIPS`] strips
-    /// of equal `s_w` width; the strip coordinate is the arc length along the rail surface
-    /// (chords between the strip samples). No allocation.
-    fn lobe_strips(
+    /// Kik-Piotrowski contacts of one wheel from its refined local minima `c` (with the
+    /// sampled ridge before each), see the module doc ("Kik-Piotrowski zones"). Fills `out`.
+    fn zone_contacts(
+        &self,
+        side: Side,
+        fr: &Frame,
+        wheel: &WheelProfile,
+        c: &[(Sample, f64)],
+        e_star: f64,
+        out: &mut ContactSet,
+    ) {
+        let eps = kik_piotrowski::EPSILON;
+        // sub-regions of all zones: (contact, normal force)
+        let mut found = [(ContactPoint::default(), 0.0f64); MAX_CANDIDATES];
+        let mut nf = 0;
+        let mut i = 0;
+        while i < c.len() {
+            if c[i].0.g >= 0.0 {
+                i += 1;
+                continue;
+            }
+            // the zone: penetrating minima joined by penetrating cols
+            let first = i;
+            while i + 1 < c.len() && c[i + 1].0.g < 0.0 && c[i + 1].1 < 0.0 {
+                i += 1;
+            }
+            let zone = &c[first..=i];
+            i += 1;
+            let m = zone.len();
+            // depth of each minimum and penetration of the col before it (k >= 1)
+            let mut delta = [0.0; MAX_CANDIDATES];
+            let mut col = [0.0; MAX_CANDIDATES];
+            for (k, z) in zone.iter().enumerate() {
+                delta[k] = -z.0.g;
+                col[k] = if k > 0 { (-z.1).max(0.0) } else { 0.0 };
+            }
+            let (_, floor, _) = basin_floors(&delta[..m], &col[..m], eps);
+            let mut st = self.zone_strips(fr, wheel, zone, &floor[..m]);
+            // the depth of each basin: its minimum's, or a strip's where the search saw only
+            // one of two minima; the elastic approach is taken at the centre of the points
+            // within 5 % of that depth (continuous when two points swap being the deepest)
+            for i in 0..ZONE_STRIPS {
+                let k = st.basin[i] as usize;
+                delta[k] = delta[k].max(st.pen[i]);
+            }
+            let (depth, floor, link) = basin_floors(&delta[..m], &col[..m], eps);
+            let phi = |j: usize, k: usize| {
+                let (lo, hi) = (j.min(k), j.max(k));
+                link[lo + 1..=hi].iter().fold(1.0f64, |a, &l| a.min(l))
+            };
+            // prominence of each minimum above its higher col, as a weight from 0 (it
+            // merges into the col) to 1 (from eps D up)
+            let mut weight = [0.0; MAX_CANDIDATES];
+            for k in 0..m {
+                let side_col = col[k].max(if k + 1 < m { col[k + 1] } else { 0.0 });
+                weight[k] = ((delta[k] - side_col) / (eps * depth[k])).clamp(0.0, 1.0);
+            }
+            // the elastic approach of each basin is taken at the centre of its points within
+            // 5 % of its depth, the points of a linked basin counted as that basin fades
+            // (continuous when two points swap being the deepest or a minimum merges)
+            let mut y0 = [0.0; MAX_CANDIDATES];
+            for k in 0..m {
+                let top = 0.95 * delta[k];
+                let share = |j: usize| {
+                    if j == k {
+                        1.0
+                    } else {
+                        phi(k, j) * (1.0 - weight[j])
+                    }
+                };
+                let (mut num, mut den) = (0.0, 0.0);
+                for (j, z) in zone.iter().enumerate() {
+                    let w = share(j) * (-z.0.g - top).max(0.0);
+                    num += w * st.arc_of(&z.0);
+                    den += w;
+                }
+                for i in 0..ZONE_STRIPS {
+                    let w = share(st.basin[i] as usize) * (st.pen[i] - top).max(0.0);
+                    num += w * st.y[i];
+                    den += w;
+                }
+                y0[k] = num / den;
+            }
+            for i in 0..ZONE_STRIPS {
+                let f = st.pen[i] - floor[st.basin[i] as usize];
+                st.f[i] = f;
+                st.l[i] = if f > 0.0 {
+                    (f / st.curv[i]).sqrt()
+                } else {
+                    0.0
+                };
+            }
+            // each minimum's own p0 / L0 from the elastic approach at it (the strips of the
+            // basins it is linked with), blended over the linked basins by prominence
+            let mut own = [0.0; MAX_CANDIDATES];
+            for k in 0..m {
+                let mut i_k = 0.0;
+                for i in (0..ZONE_STRIPS).filter(|&i| st.f[i] > 0.0) {
+                    let w = phi(k, st.basin[i] as usize);
+                    if w > 0.0 {
+                        let (lo, hi) = (st.y[i] - 0.5 * st.h[i], st.y[i] + 0.5 * st.h[i]);
+                        i_k += w * kik_piotrowski::strip_integral(st.l[i], lo - y0[k], hi - y0[k]);
+                    }
+                }
+                if i_k > 0.0 {
+                    own[k] = PI * e_star * delta[k] / i_k;
+                } else {
+                    weight[k] = 0.0;
+                }
+            }
+            let mut amp = [0.0; MAX_CANDIDATES];
+            for (j, a) in amp.iter_mut().take(m).enumerate() {
+                let (mut num, mut den) = (0.0, 0.0);
+                for k in 0..m {
+                    let w = weight[k] * phi(j, k);
+                    num += w * own[k];
+                    den += w;
+                }
+                if den > 0.0 {
+                    *a = num / den;
+                }
+            }
+            // sub-regions: runs of strips with f > 0
+            let mut j = 0;
+            while j < ZONE_STRIPS {
+                if st.f[j] <= 0.0 {
+                    j += 1;
+                    continue;
+                }
+                let (mut n, mut ns, mut sn, mut cn, mut area, mut lmax, mut pen, mut pmax) =
+                    (0.0, 0.0, 0.0, 0.0, 0.0, 0.0f64, 0.0f64, 0.0f64);
+                let (lo, mut hi) = (j, j);
+                while j < ZONE_STRIPS && st.f[j] > 0.0 {
+                    let a = amp[st.basin[j] as usize];
+                    let nj = 0.5 * PI * a * st.h[j] * st.l[j] * st.l[j];
+                    pmax = pmax.max(a * st.l[j]);
+                    n += nj;
+                    ns += nj * st.s[j];
+                    let (sa, ca) = st.angle[j].sin_cos();
+                    sn += nj * sa;
+                    cn += nj * ca;
+                    area += 2.0 * st.h[j] * st.l[j];
+                    lmax = lmax.max(st.l[j]);
+                    pen = pen.max(st.pen[j]);
+                    hi = j;
+                    j += 1;
+                }
+                if n <= 0.0 || nf == MAX_CANDIDATES {
+                    continue;
+                }
+                // the zone's minima inside this sub-region set its depth
+                let (s_lo, s_hi) = (st.s[lo] - 0.5 * st.h[lo], st.s[hi] + 0.5 * st.h[hi]);
+                for m in zone.iter().filter(|m| m.0.s >= s_lo && m.0.s <= s_hi) {
+                    pen = pen.max(-m.0.g);
+                }
+                let v = self.sample(fr, wheel, ns / n);
+                let mut cp = self.contact_point(side, fr, wheel, &v);
+                cp.angle = sn.atan2(cn);
+                cp.curv_wheel_long = cp.angle.cos() / cp.rolling_radius;
+                cp.penetration = pen;
+                cp.semi_hertz = SemiHertzPatch {
+                    normal: n,
+                    p_max: pmax,
+                    area,
+                    a: lmax,
+                    b: area / (PI * lmax),
+                    y_centroid: v.u,
+                };
+                found[nf] = (cp, n);
+                nf += 1;
+            }
+        }
+        // keep the MAX_CONTACTS largest, in s order
+        while nf > MAX_CONTACTS {
+            let mut worst = 0;
+            for k in 1..nf {
+                if found[k].1 < found[worst].1 {
+                    worst = k;
+                }
+            }
+            for k in worst..nf - 1 {
+                found[k] = found[k + 1];
+            }
+            nf -= 1;
+        }
+        for (cp, _) in found.iter().take(nf) {
+            out.push(*cp);
+        }
+    }
+
+    /// The strips of one zone (its minima `zone`, in `s` order): from the outermost minima
+    /// outwards in half scan steps until the penetration falls to the virtual floor, the
+    /// crossing refined by the Illinois method to 10 nm, then [`ZONE_STRIPS`] strips of equal
+    /// `s_w` width between the two crossings. The strip coordinate `y` is the arc length along
+    /// the rail surface (chords between the strip samples). No allocation.
+    fn zone_strips(
         &self,
         fr: &Frame,
         wheel: &WheelProfile,
-        v: &Sample,
-        bounds: (f64, f64),
-        curv_long: f64,
-    ) -> LobeStrips {
-        let mut st = LobeStrips {
-            delta: -v.g,
-            curv_long,
-            ..LobeStrips::default()
-        };
-        if st.delta <= 0.0 {
-            return st;
-        }
-        let rise = kik_piotrowski::EPSILON * st.delta;
+        zone: &[(Sample, f64)],
+        floor: &[f64],
+    ) -> ZoneStrips {
         let (wlo, whi) = wheel.range();
-        let (lo, hi) = (bounds.0.max(wlo), bounds.1.min(whi));
-        let d = 0.5 * self.scan_step;
-        let edge = |dir: f64, limit: f64| {
-            let mut s = v.s;
+        let d = self.scan_step;
+        let edge = |from: &Sample, floor: f64, dir: f64, limit: f64| {
+            // h(s) = penetration - floor, positive inside
+            let h = |s: f64| -self.sample(fr, wheel, s).g - floor;
+            let mut inside = (from.s, -from.g - floor);
             loop {
-                let next = s + dir * d;
+                let next = inside.0 + dir * d;
                 if (next - limit) * dir >= 0.0 {
                     return limit;
                 }
-                s = next;
-                if self.sample(fr, wheel, s).g - v.g >= rise {
-                    return s;
+                let hn = h(next);
+                if hn <= 0.0 {
+                    // Illinois between inside (h > 0) and next (h <= 0), until its step
+                    // is below 0.1 um
+                    let (mut a, mut b) = (inside, (next, hn));
+                    let mut side = 0i32;
+                    let mut x_prev = f64::NAN;
+                    for _ in 0..30 {
+                        let x = a.0 - a.1 * (b.0 - a.0) / (b.1 - a.1);
+                        if (x - x_prev).abs() < 1e-7 {
+                            return x;
+                        }
+                        x_prev = x;
+                        let hx = h(x);
+                        if hx > 0.0 {
+                            a = (x, hx);
+                            if side == 1 {
+                                b.1 *= 0.5;
+                            }
+                            side = 1;
+                        } else {
+                            b = (x, hx);
+                            if side == -1 {
+                                a.1 *= 0.5;
+                            }
+                            side = -1;
+                        }
+                    }
+                    return 0.5 * (a.0 + b.0);
                 }
+                inside = (next, hn);
             }
         };
-        let (a, b) = (edge(-1.0, lo), edge(1.0, hi));
-        const N: usize = SEMI_HERTZ_STRIPS;
+        let m = zone.len();
+        let a = edge(&zone[0].0, floor[0], -1.0, wlo);
+        let b = edge(&zone[m - 1].0, floor[m - 1], 1.0, whi);
+        let mut st = ZoneStrips::default();
+        const N: usize = ZONE_STRIPS;
         let ds = (b - a) / N as f64;
-        if ds <= 0.0 {
-            st.delta = 0.0;
+        if ds.is_nan() || ds <= 0.0 {
             return st;
         }
         for i in 0..N {
             let si = a + (i as f64 + 0.5) * ds;
             let t = self.sample(fr, wheel, si);
+            st.s[i] = si;
             st.pts[i] = (t.u, t.zr);
-            st.dg[i] = (t.g - v.g).max(0.0);
+            st.pen[i] = -t.g;
+            st.angle[i] = (-t.zr1).atan() - fr.beta_m;
+            // A = 1 / (2 R_long), the wheel's rolling curvature cos(angle) / R
+            st.curv[i] = 0.5 * st.angle[i].cos() / t.big_r;
             if i > 0 {
                 let (pu, pz) = st.pts[i - 1];
                 st.y[i] = st.y[i - 1] + (t.u - pu).hypot(t.zr - pz);
             }
-            // the deepest point, placed by its chord to the strip sample just below it
-            if si <= v.s {
-                st.y0 = st.y[i] + (v.u - t.u).hypot(v.zr - t.zr);
-            }
         }
-        if v.s < a + 0.5 * ds {
-            st.y0 = -(v.u - st.pts[0].0).hypot(v.zr - st.pts[0].1);
+        // basins: the strips up to the shallowest strip between two minima belong to the
+        // first (a strip at the col to the basin of the lower floor)
+        let mut k = 0;
+        let mut i = 0;
+        while i < N {
+            if k + 1 < m && st.s[i] > zone[k].0.s {
+                // the col strip between minima k and k + 1
+                let mut c = i;
+                let mut j = i;
+                while j < N && st.s[j] < zone[k + 1].0.s {
+                    if st.pen[j] < st.pen[c] {
+                        c = j;
+                    }
+                    j += 1;
+                }
+                let col_to = if floor[k] <= floor[k + 1] { k } else { k + 1 };
+                for q in i..c {
+                    st.basin[q] = k as u8;
+                }
+                if c < N {
+                    st.basin[c] = col_to as u8;
+                }
+                i = c + 1;
+                k += 1;
+                continue;
+            }
+            st.basin[i] = k as u8;
+            i += 1;
+        }
+        for i in 0..N {
+            let f = st.pen[i] - floor[st.basin[i] as usize];
+            st.f[i] = f;
+            if f > 0.0 {
+                st.l[i] = (f / st.curv[i]).sqrt();
+            }
         }
         for i in 0..N {
             let (l, r) = (i.saturating_sub(1), (i + 1).min(N - 1));
             st.h[i] = (st.y[r] - st.y[l]) / (r - l) as f64;
         }
         st
-    }
-
-    /// Kik-Piotrowski patches of the lobes `v[..n]` of one wheel with their elastic
-    /// interaction: the pressure of each lobe lowers the surface under the others
-    /// (Boussinesq, [`LobeStrips::influence`]), so the depth each lobe presses with is
-    /// `delta_i' = delta_i - sum_j c_ji N_j(delta_j')`, solved by Newton's method with
-    /// `N_j ~ delta_j'^1.5`; returns the patches at `delta_i'` (written to `out`).
-    fn semi_hertz_lobes(
-        &self,
-        fr: &Frame,
-        wheel: &WheelProfile,
-        lobes: &[(Sample, f64, (f64, f64))],
-        curv_long: &[f64],
-        e_star: f64,
-        out: &mut [(f64, SemiHertzPatch)],
-    ) {
-        let n = lobes.len();
-        let mut st = [LobeStrips::default(); MAX_CONTACTS];
-        let mut k = [0.0; MAX_CONTACTS];
-        let mut c = [[0.0; MAX_CONTACTS]; MAX_CONTACTS];
-        let eps = kik_piotrowski::EPSILON;
-        for i in 0..n {
-            let (v, _, bounds) = &lobes[i];
-            st[i] = self.lobe_strips(fr, wheel, v, *bounds, curv_long[i]);
-            let p = kik_piotrowski::solve(&st[i].gap(), st[i].delta, e_star, eps);
-            if p.normal > 0.0 {
-                k[i] = p.normal / st[i].delta.powf(1.5);
-                for j in (0..n).filter(|&j| j != i) {
-                    c[i][j] = st[i].influence(&p, (lobes[j].0.u, lobes[j].0.zr), e_star);
-                }
-            }
-        }
-        // Newton on F_i(d) = d_i - delta_i + sum_j c_ji k_j d_j^1.5 (d_i >= 0)
-        let mut d = [0.0; MAX_CONTACTS];
-        for i in 0..n {
-            d[i] = st[i].delta;
-        }
-        for _ in 0..20 {
-            let mut f = [0.0; MAX_CONTACTS];
-            let mut jac = [[0.0; MAX_CONTACTS]; MAX_CONTACTS];
-            for i in 0..n {
-                f[i] = d[i] - st[i].delta;
-                jac[i][i] = 1.0;
-                for j in (0..n).filter(|&j| j != i) {
-                    let dj = d[j].max(0.0);
-                    f[i] += c[j][i] * k[j] * dj * dj.sqrt();
-                    jac[i][j] = c[j][i] * k[j] * 1.5 * dj.sqrt();
-                }
-            }
-            // the unused rows are identity rows with a zero right-hand side
-            const _: () = assert!(MAX_CONTACTS == 3, "the Newton system is a Matrix3");
-            let m = nalgebra::Matrix3::from_fn(|r, c| {
-                if r < n && c < n {
-                    jac[r][c]
-                } else {
-                    f64::from(u8::from(r == c))
-                }
-            });
-            let rhs = nalgebra::Vector3::from_fn(|r, _| if r < n { f[r] } else { 0.0 });
-            let Some(step) = m.lu().solve(&rhs) else {
-                break;
-            };
-            let mut done = true;
-            for i in 0..n {
-                let next = (d[i] - step[i]).max(0.0);
-                done &= (next - d[i]).abs() <= 1e-12;
-                d[i] = next;
-            }
-            if done {
-                break;
-            }
-        }
-        for i in 0..n {
-            out[i] = (d[i], kik_piotrowski::solve(&st[i].gap(), d[i], e_star, eps));
-        }
     }
 
     /// Signed minimum normal gap (m) of one wheel, negative = penetration.

@@ -39,6 +39,7 @@
 //! the area, the longitudinal half-length `L0` and the lateral half-width of the equivalent
 //! ellipse `area / (pi L0)` (for FASTSIM), and the pressure centroid `y`. No allocation.
 
+#[cfg(test)]
 use super::hertz::agm_k_s;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -74,9 +75,28 @@ pub struct StripGap<'a> {
     pub curv_long: f64,
 }
 
-/// `int_{-L}^{L} sqrt(L^2 - x^2) / sqrt(x^2 + Y^2) dx = 2 sqrt(L^2 + Y^2) (K(m) - E(m))`.
+/// `int_{-L}^{L} sqrt(L^2 - x^2) / sqrt(x^2 + Y^2) dx = 2 sqrt(L^2 + Y^2) (K(m) - E(m))`,
+/// `m = L^2 / (L^2 + Y^2)`, by Hastings' polynomial approximations of the complete elliptic
+/// integrals (Abramowitz and Stegun 17.3.34 and 17.3.36, error below 2e-8 each; checked
+/// against the AGM of [`super::hertz`] in the tests).
 #[inline]
 pub fn strip_kernel(l: f64, y: f64) -> f64 {
+    let rho2 = l * l + y * y;
+    let m1 = (y * y / rho2).max(1e-300);
+    let lg = -m1.ln();
+    // K - E = (a0 - 1) + sum (aK_i - aE_i) m1^i + (b0 + sum (bK_i - bE_i) m1^i) ln(1 / m1)
+    let a = 0.386_294_361_12
+        + m1 * (-0.346_587_972_04
+            + m1 * (-0.026_705_088_37 + m1 * (-0.010_148_198_33 + m1 * -0.002_853_102_39)));
+    let b = 0.5
+        + m1 * (-0.124_997_747_13
+            + m1 * (-0.023_199_314_61 + m1 * (-0.007_413_418_20 + m1 * -0.000_846_626_27)));
+    2.0 * rho2.sqrt() * (a + b * lg)
+}
+
+/// The same kernel by the AGM (reference for the tests).
+#[cfg(test)]
+fn strip_kernel_agm(l: f64, y: f64) -> f64 {
     let rho = (l * l + y * y).sqrt();
     let (kk, s) = agm_k_s((y.abs() / rho).max(1e-300));
     2.0 * rho * kk * s
@@ -118,6 +138,24 @@ fn kernel_integral_from_zero(l: f64, w: f64) -> f64 {
     singular + 0.5 * w * rem
 }
 
+/// `int_lo^hi strip_kernel(L, Y) dY`: one strip `[lo, hi]` of half-length `L`, the coordinates
+/// relative to the point where the displacement is taken. The strip holding that point is
+/// split there and integrated with its singular part exactly, its neighbours within three
+/// strip widths by 2-point Gauss, the others by the midpoint rule.
+#[inline]
+pub fn strip_integral(l: f64, lo: f64, hi: f64) -> f64 {
+    let (c, w) = (0.5 * (lo + hi), hi - lo);
+    if lo < 0.0 && hi > 0.0 {
+        kernel_integral_from_zero(l, -lo) + kernel_integral_from_zero(l, hi)
+    } else if c.abs() > 3.0 * w {
+        // far from the point the kernel is smooth over the strip: the midpoint rule
+        w * strip_kernel(l, c)
+    } else {
+        let d = 0.5 * w / 3f64.sqrt();
+        0.5 * w * (strip_kernel(l, c - d) + strip_kernel(l, c + d))
+    }
+}
+
 /// Kik-Piotrowski patch for the rigid approach `delta` (m) over the strips `g`, with
 /// `e_star = E / (2 (1 - nu^2))` (Pa) and the virtual-penetration factor `eps`.
 pub fn solve(g: &StripGap, delta: f64, e_star: f64, eps: f64) -> SemiHertzPatch {
@@ -133,14 +171,7 @@ pub fn solve(g: &StripGap, delta: f64, e_star: f64, eps: f64) -> SemiHertzPatch 
             continue;
         }
         let l = (f / g.curv_long).sqrt();
-        let (lo, hi) = (y - 0.5 * h - g.y0, y + 0.5 * h - g.y0);
-        i_int += if lo < 0.0 && hi > 0.0 {
-            kernel_integral_from_zero(l, -lo) + kernel_integral_from_zero(l, hi)
-        } else {
-            // away from the singular point: 2-point Gauss over the strip
-            let (c, d) = (0.5 * (lo + hi), 0.5 * (hi - lo) / 3f64.sqrt());
-            0.5 * h * (strip_kernel(l, c - d) + strip_kernel(l, c + d))
-        };
+        i_int += strip_integral(l, y - 0.5 * h - g.y0, y + 0.5 * h - g.y0);
         l2_int += h * l * l;
         area += h * 2.0 * l;
         ym += h * l * l * y;
@@ -194,6 +225,18 @@ mod tests {
             curv_long: a,
         };
         solve(&g, delta, e_star(), eps)
+    }
+
+    #[test]
+    fn kernel_polynomials_match_the_agm() {
+        let l = 4e-3;
+        let mut worst = 0.0f64;
+        for i in 0..=2000 {
+            let y = l * 10f64.powf(-4.0 + 6.0 * i as f64 / 2000.0);
+            let r = strip_kernel(l, y) / strip_kernel_agm(l, y) - 1.0;
+            worst = worst.max(r.abs());
+        }
+        assert!(worst < 1e-6, "{worst}");
     }
 
     #[test]
