@@ -1,10 +1,12 @@
 //! Benchmark of the coupled simulation (run with `cargo bench --bench simulation`).
 //!
 //! Reports, for the default study case (R300, flexible track, online wear, irregularities) at
-//! its default settings (implicit wheel/rail coupling): the real-time factor (simulated seconds
-//! per wall-clock second, one core), the same for rigid track with online wear, both side by
-//! side with the explicit coupling at its converged step (2.5e-5 s, wear sampled every step: the
-//! old default) measured in the same run (speed-up ratios), the default wear sampling (1 ms)
+//! its default settings (implicit wheel/rail coupling, Kik-Piotrowski zones, h = 1e-4 s): the
+//! real-time factor (simulated seconds per wall-clock second, one core), the same for rigid
+//! track with online wear (also at 4e-4 s, which meets the accuracy table), both side by side
+//! with the explicit coupling at 2.5e-5 s (wear sampled every step: the default of session 5)
+//! and with the previous default (the lobe search with Zhai's law at 5e-5 s) measured in the
+//! same run (speed-up ratios), the default wear sampling (1 ms)
 //! against every-step sampling, the time per internal step split into contact search, FASTSIM + wear,
 //! the implicit coupling solve, track and vehicle, and how the cost grows with the number of
 //! rail modes, the window length and the FASTSIM grid (as ratios to the default), and FASTSIM's
@@ -12,9 +14,7 @@
 //! `LTW_BENCH_SECONDS` to change the simulated time per case (default 1 s, after 0.2 s of
 //! running in).
 
-use locotrackwear::params::{
-    Params, COUPLING_EXPLICIT, NORMAL_LAW_HERTZ, NORMAL_LAW_KIK_PIOTROWSKI,
-};
+use locotrackwear::params::{Params, COUPLING_EXPLICIT, NORMAL_LAW_HERTZ, NORMAL_LAW_ZHAI};
 use locotrackwear::simulation::Simulation;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -84,7 +84,14 @@ fn main() {
     let def = run("default R300 flexible, wear on", base.clone(), seconds);
     let mut p = base.clone();
     p.track.flexible = false;
-    let rigid = run("rigid track, wear on", p, seconds);
+    let rigid = run("rigid track, wear on", p.clone(), seconds);
+    // rigid track meets every tolerance of the accuracy table up to 4e-4 s (docs/solver.md)
+    p.solver.step = 4e-4;
+    let rigid_4 = run("rigid track, wear on, h = 4e-4 s", p, seconds);
+    println!(
+        "rigid track at 4e-4 s against the default step: {:.2}x faster",
+        rigid_4.rtf / rigid.rtf
+    );
     let mut p = base.clone();
     p.wear.enabled = false;
     let nowear = run("flexible track, wear off", p, seconds);
@@ -130,11 +137,27 @@ fn main() {
         nowear.rtf / def.rtf,
         def.rtf / every.rtf
     );
+    // the defaults before the Kik-Piotrowski zones: the paper's lobe search with Zhai's law,
+    // which needs h = 5e-5 s on flexible track
+    let mut p = base.clone();
+    p.contact.normal_law = NORMAL_LAW_ZHAI;
+    p.solver.step = 5e-5;
+    let prev = run(
+        "previous default: lobe search (Zhai), h = 5e-5 s",
+        p.clone(),
+        seconds,
+    );
+    p.track.flexible = false;
+    let prev_rigid = run("previous default, rigid track, h = 5e-5 s", p, seconds);
+    println!(
+        "the default against the previous default (lobe search at 5e-5 s): flexible {:.2}x, \
+         rigid {:.2}x (at 4e-4 s: {:.2}x) faster",
+        def.rtf / prev.rtf,
+        rigid.rtf / prev_rigid.rtf,
+        rigid_4.rtf / prev_rigid.rtf
+    );
     println!("-- cost of the normal-force laws (contact.normal_law; ratio of us/step to default)");
-    for (law, name) in [
-        (NORMAL_LAW_HERTZ, "hertz"),
-        (NORMAL_LAW_KIK_PIOTROWSKI, "kik-piotrowski"),
-    ] {
+    for (law, name) in [(NORMAL_LAW_ZHAI, "zhai"), (NORMAL_LAW_HERTZ, "hertz")] {
         let mut p = base.clone();
         p.contact.normal_law = law;
         let r = run(&format!("normal law {name}"), p, seconds * 0.5);

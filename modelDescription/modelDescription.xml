@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{f6907c07-e7ad-4938-9099-0309935aa17c}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" author="LocoTrackWear developers" version="0.1.0" copyright="Copyright 2026 LocoTrackWear developers" license="Apache-2.0" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{fe0a9d62-9c86-8ec6-7d79-d77592ad1fb1}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" author="LocoTrackWear developers" version="0.1.0" copyright="Copyright 2026 LocoTrackWear developers" license="Apache-2.0" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LocoTrackWear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -641,7 +641,7 @@
     </ScalarVariable>
     <!-- index 137 -->
     <ScalarVariable name="solver.step" valueReference="136" description="Internal integration step h" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-7" max="0.01" start="5e-5"/>
+      <Real unit="s" min="1e-7" max="0.01" start="0.0001"/>
     </ScalarVariable>
     <!-- index 138 -->
     <ScalarVariable name="solver.psi" valueReference="137" description="Zhai&apos;s integration parameter psi" causality="parameter" variability="fixed" initial="exact">
@@ -5704,8 +5704,8 @@
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1403 -->
-    <ScalarVariable name="contact.normal_law" valueReference="1402" description="Normal-force law: 0 Zhai&apos;s P = (delta/G)^1.5 with the empirical G(R) (the paper), 1 the same with G of the contact&apos;s own Hertz ellipse (local curvatures), 2 Kik-Piotrowski semi-Hertzian patch of each lobe from the gap across it" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="0"/>
+    <ScalarVariable name="contact.normal_law" valueReference="1402" description="Normal-force law: 2 (default) Kik-Piotrowski semi-Hertzian patch of each penetration zone from the gap across it, 0 Zhai&apos;s P = (delta/G)^1.5 with the empirical G(R) on the search&apos;s lobes (the paper), 1 the same with G of the contact&apos;s own Hertz ellipse (local curvatures)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="2"/>
     </ScalarVariable>
     <!-- index 1404 -->
     <ScalarVariable name="track.k_pr" valueReference="1403" description="Fastener roll stiffness per rail seat (rail roll relative to the sleeper); default = K_pv b_f^2/12 of the Table 2 pad (assumed)" causality="parameter" variability="fixed" initial="exact">

@@ -440,11 +440,13 @@ pub struct ContactParams {
     pub normal_damping: f64,
     /// Hertz constant variant: false = worn-shaped tread (3.86 R^-0.115), true = conical (4.57 R^-0.149).
     pub hertz_conical: bool,
-    /// Normal-force law: [`NORMAL_LAW_ZHAI`] (the paper's `P = (delta/G)^1.5` with Zhai's
-    /// empirical `G(R)`) or [`NORMAL_LAW_HERTZ`] (the same form with the constant of the
-    /// contact's own Hertz ellipse, from its local curvatures; `crate::contact::hertz`) or
-    /// [`NORMAL_LAW_KIK_PIOTROWSKI`] (each lobe's semi-Hertzian patch from the undeformed gap
-    /// across it; `crate::contact::kik_piotrowski`).
+    /// Normal-force law: [`NORMAL_LAW_KIK_PIOTROWSKI`] (the default: one semi-Hertzian patch
+    /// per penetration zone from the undeformed gap across it; `crate::contact::geometry`,
+    /// `crate::contact::kik_piotrowski`; chosen by the comparison with CONTACT, approach within
+    /// 11 % where Zhai's law is off by up to 37 %, docs/validation/contact.md) or
+    /// [`NORMAL_LAW_ZHAI`] (the paper's `P = (delta/G)^1.5` with Zhai's empirical `G(R)` on
+    /// the lobes of the search) or [`NORMAL_LAW_HERTZ`] (the same form with the constant of the
+    /// contact's own Hertz ellipse, from its local curvatures; `crate::contact::hertz`).
     pub normal_law: i32,
     /// FASTSIM grid: cells along the rolling direction, strips across.
     pub fastsim_nx: u32,
@@ -464,7 +466,7 @@ impl Default for ContactParams {
             g_shear: 8.2e10,
             normal_damping: 1.0e5,
             hertz_conical: false,
-            normal_law: NORMAL_LAW_ZHAI,
+            normal_law: NORMAL_LAW_KIK_PIOTROWSKI,
             fastsim_nx: 50,
             fastsim_ny: 16,
         }
@@ -508,16 +510,16 @@ impl Default for WearParams {
 /// Solver parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SolverParams {
-    /// Internal integration step h (s). Default 5e-5 s with the implicit wheel/rail coupling
-    /// (the default `coupling`), set by flange contact with a worn flange root on flexible
-    /// track. Shortened R300 case with a worn root (`fmu_build accuracy run --guard`, against
-    /// the explicit coupling at 1.25e-5 s, all 67 metrics of the accuracy table): implicit
-    /// 5e-5 s and 2.5e-5 s within tolerance (leading outer wheel P min 110.88 kN against
-    /// 110.88 kN, max Q 61.8 / 63.0 kN against 62.5 kN); implicit 1e-4 s lets the contact
-    /// alternate between root and flank (max Q 196 kN, P min 59 kN); explicit 2.5e-5 s
-    /// P min 99.2 kN (10.5 % off), explicit 5e-5 s alternates (max Q 227 kN). See
-    /// `docs/solver.md`. Rigid track and tangent track are accurate at 1e-4 s (explicit
-    /// coupling, R300 rigid with irregularities: 1e-4 s within 1.4 % of 5e-5 s).
+    /// Internal integration step h (s). Default 1e-4 s with the implicit wheel/rail coupling
+    /// (the default `coupling`) and the Kik-Piotrowski zones (the default normal law), set by
+    /// flange contact with a worn flange root on flexible track. Shortened R300 case with a
+    /// worn root (`fmu_build accuracy run --guard`, against the explicit coupling at 1.25e-5 s,
+    /// all 67 metrics of the accuracy table): implicit 1e-4 s and 5e-5 s within every
+    /// tolerance; 2e-4 s is beyond the flexible track's own stability limit (a sleeper's
+    /// vertical motion diverges). Rigid track: the implicit coupling within every tolerance up
+    /// to 4e-4 s (`docs/solver.md`). With the paper's lobe search (`contact.normal_law = 0`)
+    /// flexible track needs 5e-5 s (at 1e-4 s the contact alternates between root and flank,
+    /// max Q 196 kN against 62 kN).
     pub step: f64,
     /// Zhai's parameters.
     pub psi: f64,
@@ -532,7 +534,8 @@ pub struct SolverParams {
 pub const NORMAL_LAW_ZHAI: i32 = 0;
 /// `contact.normal_law`: the Hertz constant of the contact's own ellipse (local curvatures).
 pub const NORMAL_LAW_HERTZ: i32 = 1;
-/// `contact.normal_law`: Kik-Piotrowski semi-Hertzian patch of each lobe from the gap across it.
+/// `contact.normal_law`: Kik-Piotrowski semi-Hertzian patch of each penetration zone from the
+/// gap across it (the default).
 pub const NORMAL_LAW_KIK_PIOTROWSKI: i32 = 2;
 
 /// `solver.coupling`: explicit wheel/rail coupling (the reference scheme).
@@ -560,7 +563,7 @@ pub fn coupling_from_name(name: &str) -> Option<i32> {
 impl Default for SolverParams {
     fn default() -> Self {
         Self {
-            step: 5e-5,
+            step: 1e-4,
             psi: 0.5,
             phi: 0.5,
             coupling: COUPLING_IMPLICIT,

@@ -8,7 +8,9 @@ use locotrackwear::contact::geometry::{GapMinimum, WheelRailGeometry};
 use locotrackwear::contact::profile::{ProfileError, RailProfile, WheelProfile};
 use locotrackwear::contact::{ContactSet, RailPose, WheelsetPose};
 use locotrackwear::frame::Side;
-use locotrackwear::params::{ContactParams, TrackParams, NORMAL_LAW_KIK_PIOTROWSKI};
+use locotrackwear::params::{
+    ContactParams, TrackParams, NORMAL_LAW_KIK_PIOTROWSKI, NORMAL_LAW_ZHAI,
+};
 use std::path::PathBuf;
 
 /// A reference file of `tests/data/` (sources and licences: `tests/data/README.md`).
@@ -34,27 +36,28 @@ fn default_pair() -> (WheelProfile, RailProfile) {
 }
 
 fn default_geometry() -> (WheelRailGeometry, WheelProfile) {
-    let (w, r) = default_pair();
-    let g = WheelRailGeometry::new(
-        r,
-        &w,
-        &ContactParams::default(),
-        &TrackParams::default(),
-        0.625,
-    )
-    .unwrap();
-    (g, w)
+    geometry_with_law(ContactParams::default().normal_law)
 }
 
-/// The default pair with the Kik-Piotrowski zones (`contact.normal_law = 2`).
-fn kik_piotrowski_geometry() -> (WheelRailGeometry, WheelProfile) {
+/// The default pair with the normal-force law `law` (`contact.normal_law`).
+fn geometry_with_law(law: i32) -> (WheelRailGeometry, WheelProfile) {
     let (w, r) = default_pair();
     let c = ContactParams {
-        normal_law: NORMAL_LAW_KIK_PIOTROWSKI,
+        normal_law: law,
         ..ContactParams::default()
     };
     let g = WheelRailGeometry::new(r, &w, &c, &TrackParams::default(), 0.625).unwrap();
     (g, w)
+}
+
+/// The paper's lobe search (`contact.normal_law = 0`).
+fn lobe_geometry() -> (WheelRailGeometry, WheelProfile) {
+    geometry_with_law(NORMAL_LAW_ZHAI)
+}
+
+/// The Kik-Piotrowski zones (`contact.normal_law = 2`, the default).
+fn kik_piotrowski_geometry() -> (WheelRailGeometry, WheelProfile) {
+    geometry_with_law(NORMAL_LAW_KIK_PIOTROWSKI)
 }
 
 fn read_cols(path: &PathBuf) -> Vec<Vec<f64>> {
@@ -707,7 +710,8 @@ fn yawed_wheelset_matches_brute_force_surface_minimum() {
 /// wheel profile angle at the contact (parallel tangents; tolerance 1e-6 rad).
 #[test]
 fn rail_pose_is_consistent_with_wheelset_pose() {
-    let (g, w) = default_geometry();
+    // the lobe search: a contact is a point of the gap (the zones' angle is a patch's mean)
+    let (g, w) = lobe_geometry();
     let (mut a, mut b) = (ContactSet::default(), ContactSet::default());
     for side in Side::BOTH {
         let rail = RailPose {
@@ -819,21 +823,9 @@ fn resultant_at(
     (f, set.count)
 }
 
-/// Largest relative change of the resultant between neighbouring positions `y0 + k dy`.
-fn largest_jump(
-    g: &WheelRailGeometry,
-    w: &WheelProfile,
-    side: Side,
-    rail: &RailPose,
-    y0: f64,
-    dy: f64,
-    n: usize,
-) -> (f64, f64) {
-    largest_jump_at(g, w, side, rail, y0, dy, n, 1e-4)
-}
-
-/// [`largest_jump`] at `depth` below the touching height; panics where the wheel has no
-/// contact (the resultant would be zero).
+/// Largest relative change of the resultant between neighbouring positions `y0 + k dy` at
+/// `depth` below the touching height, and where; panics where the wheel has no contact (the
+/// resultant would be zero).
 #[allow(clippy::too_many_arguments)]
 fn largest_jump_at(
     g: &WheelRailGeometry,
@@ -861,7 +853,7 @@ fn largest_jump_at(
     (worst, at)
 }
 
-/// The normal contact is continuous in the pose across the S1002 flange root / flank
+/// The lobe search (laws 0 and 1): the normal contact is continuous in the pose across the S1002 flange root / flank
 /// transition on a rolled, displaced rail (the state of the leading outer wheel on the R300
 /// arc on flexible track): the resultant of the contact forces changes steeply there (the
 /// contact runs over the conformal zone within microns) but its largest step-to-step change
@@ -869,7 +861,7 @@ fn largest_jump_at(
 /// then 40 um around the steepest place in 2 um and 0.25 um steps.
 #[test]
 fn normal_contact_is_continuous_across_flange_root_and_flank() {
-    let (g, w) = default_geometry();
+    let (g, w) = lobe_geometry();
     for side in Side::BOTH {
         let sg = side.sigma();
         let rail = RailPose {
@@ -878,10 +870,19 @@ fn normal_contact_is_continuous_across_flange_root_and_flank() {
             roll: -sg * 6.5e-3,
         };
         let dir = sg;
-        let (coarse, at) = largest_jump(&g, &w, side, &rail, rail.y + dir * 4e-3, dir * 2e-6, 2250);
+        let (coarse, at) = largest_jump_at(
+            &g,
+            &w,
+            side,
+            &rail,
+            rail.y + dir * 4e-3,
+            dir * 2e-6,
+            2250,
+            1e-4,
+        );
         let y0 = at - dir * 20e-6;
-        let (j2, _) = largest_jump(&g, &w, side, &rail, y0, dir * 2e-6, 20);
-        let (j025, _) = largest_jump(&g, &w, side, &rail, y0, dir * 0.25e-6, 160);
+        let (j2, _) = largest_jump_at(&g, &w, side, &rail, y0, dir * 2e-6, 20, 1e-4);
+        let (j025, _) = largest_jump_at(&g, &w, side, &rail, y0, dir * 0.25e-6, 160, 1e-4);
         println!(
             "{side:?}: steepest at y = {:.4} mm: relative change {coarse:.4} per 2 um, {j2:.4} per 2 um, {j025:.4} per 0.25 um",
             at * 1e3

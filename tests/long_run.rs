@@ -3,8 +3,8 @@
 //! (every output finite after every successful step) or stop with an error that names its
 //! cause (a rejected profile or an unstable DOF), never produce NaN outputs with success.
 //!
-//! Bounded in `make test`: the shortened R300 case of the accuracy guard (5 m tangent, 40 m
-//! transition, 50 m arc, flexible track, irregularities, worn flange within seconds; 5.1 s).
+//! Bounded in `make test`: the shortened R300 case of the accuracy guard (10 m tangent, 40 m
+//! transition, 50 m arc, flexible track, irregularities, worn flange within seconds; 5.4 s).
 //! `LTW_LONG_RUN=full` runs the whole default case (1090 m, 65.4 s; about 8 minutes).
 
 use locotrackwear::params::Params;
@@ -35,7 +35,7 @@ fn huge_wear_rate_stays_finite_or_stops_with_a_named_cause() {
     let mut p = Params::default();
     if !full {
         let l = &mut p.layout;
-        l.tangent_in = 5.0;
+        l.tangent_in = 10.0;
         l.transition_in = 40.0;
         l.circular = 50.0;
         l.transition_out = 0.0;
@@ -45,7 +45,7 @@ fn huge_wear_rate_stays_finite_or_stops_with_a_named_cause() {
     let stop = if full {
         p.layout.total_length() / p.vehicle.speed
     } else {
-        85.0 / p.vehicle.speed
+        90.0 / p.vehicle.speed
     };
     let mut sim = Simulation::new(p, &resources()).unwrap();
     let n = (stop / 1e-3).round() as usize;

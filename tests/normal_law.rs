@@ -86,13 +86,15 @@ fn hertz_law_gives_each_contact_the_force_of_its_own_ellipse() {
     }
 }
 
-/// Kik-Piotrowski: the contacts carry their semi-Hertzian patches' forces (at rest, without
-/// damping, exactly on rigid track; the implicit coupling on flexible track scales the force
-/// as `delta^1.5` from the searched depth), FASTSIM gets the patch's ellipse, the static
-/// equilibrium holds, and the centred S1002 wheel on UIC60 1:40 touches in one connected
-/// patch (as CONTACT finds) that spans the tread minimum (s_w = -3.3 mm) and the
-/// nearly conformal band near +7.7 mm: its load centre lies between them, at least 2 mm
-/// from the tread minimum (a patch of the tread alone would centre on it).
+/// Kik-Piotrowski zones: the contacts carry their semi-Hertzian patches' forces (at rest,
+/// without damping, exactly on rigid track; the implicit coupling on flexible track scales the
+/// force as `delta^1.5` from the searched depth), FASTSIM gets the patch's ellipse, the static
+/// equilibrium holds, and the centred S1002 wheel on UIC60 1:40 touches in one connected zone
+/// (as CONTACT finds) that spans the tread minimum (s_w = -3.3 mm) and the nearly conformal
+/// band near +7.7 mm: the band's minimum, barely above the col between them, hands nearly all
+/// of its load to the tread's contact (at least 90 % of the wheel load in one contact), whose
+/// load centre lies between the two, at least 2 mm from the tread minimum (a contact of the
+/// tread alone would centre on it).
 #[test]
 fn kik_piotrowski_patch_spans_the_conformal_tread() {
     for flexible in [false, true] {
@@ -104,21 +106,32 @@ fn kik_piotrowski_patch_spans_the_conformal_tread() {
         for ws in 0..4 {
             for side in [Side::Left, Side::Right] {
                 let wc = sim.wheel_contact(ws, side);
-                assert_eq!(wc.count, 1, "flexible={flexible} ws {ws}: {wc:?}");
-                let c = &wc.contacts[0];
-                let sh = c.point.semi_hertz;
-                assert!(sh.normal > 0.0 && sh.area > 0.0);
-                let tol = if flexible { 2e-3 } else { 1e-12 };
+                assert!(wc.count >= 1, "flexible={flexible} ws {ws}: {wc:?}");
+                let total: f64 = wc.contacts[..wc.count].iter().map(|c| c.normal).sum();
+                for c in &wc.contacts[..wc.count] {
+                    let sh = c.point.semi_hertz;
+                    assert!(sh.normal > 0.0 && sh.area > 0.0);
+                    let tol = if flexible { 2e-3 } else { 1e-12 };
+                    assert!(
+                        (c.normal / sh.normal - 1.0).abs() < tol,
+                        "{} vs {}",
+                        c.normal,
+                        sh.normal
+                    );
+                    let f = (c.normal / sh.normal).cbrt();
+                    assert!((c.a / (sh.a * f) - 1.0).abs() < 1e-12);
+                    assert!((c.b / (sh.b * f) - 1.0).abs() < 1e-12);
+                }
+                let main = wc.contacts[..wc.count]
+                    .iter()
+                    .max_by(|a, b| a.normal.total_cmp(&b.normal))
+                    .unwrap();
                 assert!(
-                    (c.normal / sh.normal - 1.0).abs() < tol,
-                    "{} vs {}",
-                    c.normal,
-                    sh.normal
+                    main.normal > 0.9 * total,
+                    "ws {ws} {side:?}: {} of {total}",
+                    main.normal
                 );
-                let f = (c.normal / sh.normal).cbrt();
-                assert!((c.a / (sh.a * f) - 1.0).abs() < 1e-12);
-                assert!((c.b / (sh.b * f) - 1.0).abs() < 1e-12);
-                let s = c.point.s_wheel;
+                let s = main.point.s_wheel;
                 assert!(s > -1.3e-3 && s < 7.7e-3, "ws {ws} {side:?}: centre {s}");
             }
         }

@@ -453,7 +453,10 @@ pub fn accuracy(args: &[String], resources: &Path) -> Result<(), String> {
     }
 }
 
-/// The shortened guard case of `make test`: R300 with 142 mm cant, 5 m tangent, 40 m
+/// The shortened guard case of `make test`: R300 with 142 mm cant, 10 m tangent (the whole
+/// vehicle starts on it, in its static equilibrium: with 5 m the leading wheelset started on
+/// the cant ramp, out of lateral equilibrium, and the start-up jolt set the second wheelset's
+/// P min), 40 m
 /// transition (3.6 mm/m cant gradient), 50 m of arc at 60 km/h, run for
 /// [`GUARD_STOP_TIME`] (the leading wheelset stays inside the arc), flexible track,
 /// irregularities, `per_revolution` wear with a mileage factor of 50, so that the flange root
@@ -461,7 +464,7 @@ pub fn accuracy(args: &[String], resources: &Path) -> Result<(), String> {
 pub fn guard_params() -> Params {
     let mut p = Params::default();
     let l = &mut p.layout;
-    l.tangent_in = 5.0;
+    l.tangent_in = 10.0;
     l.transition_in = 40.0;
     l.circular = 50.0;
     l.transition_out = 0.0;
@@ -470,9 +473,9 @@ pub fn guard_params() -> Params {
     p
 }
 
-/// Simulated time of the guard case (s): the car body centre travels 85 m, the leading
+/// Simulated time of the guard case (s): the car body centre travels 90 m, the leading
 /// wheelset (5.7 m ahead) stays 4 m short of the end of the arc.
-pub const GUARD_STOP_TIME: f64 = 85.0 / (60.0 / 3.6);
+pub const GUARD_STOP_TIME: f64 = 90.0 / (60.0 / 3.6);
 
 #[cfg(test)]
 mod tests {

@@ -1353,6 +1353,13 @@ mod tests {
         (o, pair)
     }
 
+    /// The default pair with the paper's law (Zhai's `G`) on the lobes of the search.
+    fn zhai_pair() -> (Options, Pair) {
+        let o = parse(&["--normal-law".into(), "zhai".into()]).unwrap();
+        let pair = load_pair(&o, &resources()).unwrap();
+        (o, pair)
+    }
+
     fn validation_poses() -> Vec<PoseSpec> {
         let f = crate::root().join("fmu_build/validation/contact_poses.csv");
         parse_poses(&fs::read_to_string(f).unwrap(), 110e3).unwrap()
@@ -1436,11 +1443,16 @@ mod tests {
     /// point switching inside a conformal zone) the jump must be bracketed to round-off.
     #[test]
     fn prescribed_load_is_met() {
-        let (_, pair) = default_pair();
+        for (zhai, (_, pair)) in [(false, default_pair()), (true, zhai_pair())] {
+            prescribed_load_is_met_with(zhai, &pair);
+        }
+    }
+
+    fn prescribed_load_is_met_with(zhai: bool, pair: &Pair) {
         let (mut met, mut jumps) = (0, 0);
         for ps in validation_poses() {
             for side in Side::BOTH {
-                let sol = press(&pair, side, &ps, None).unwrap();
+                let sol = press(pair, side, &ps, None).unwrap();
                 let fz = vertical(&sol.lobes);
                 assert_eq!(fz - ps.load, sol.residual);
                 if (fz - ps.load).abs() <= 1e-6 * ps.load {
@@ -1449,6 +1461,9 @@ mod tests {
                     assert!(sol.bracket <= 1e-15, "{} {side:?}: {fz}", ps.id);
                     assert!((fz - ps.load).abs() <= 1e-5 * ps.load);
                     jumps += 1;
+                }
+                if !zhai {
+                    continue;
                 }
                 // the vertical force of the lobes, recomputed from Zhai's law
                 let g = |r: f64| 3.86e-8 * r.powf(-0.115);
@@ -1467,8 +1482,8 @@ mod tests {
         assert!(met >= 26, "{met}");
         // prescribed approach: the same state as the load solve at that approach
         let ps = &validation_poses()[3];
-        let a = press(&pair, Side::Left, ps, None).unwrap();
-        let b = press(&pair, Side::Left, ps, Some(a.approach)).unwrap();
+        let a = press(pair, Side::Left, ps, None).unwrap();
+        let b = press(pair, Side::Left, ps, Some(a.approach)).unwrap();
         assert_eq!(a.lobes, b.lobes);
     }
 
@@ -1476,14 +1491,24 @@ mod tests {
     /// on the right wheel (mirror symmetry of the pair).
     #[test]
     fn centred_wheelset_is_symmetric() {
-        let (_, pair) = default_pair();
+        for (zhai, (_, pair)) in [(false, default_pair()), (true, zhai_pair())] {
+            centred_wheelset_is_symmetric_with(zhai, &pair);
+        }
+    }
+
+    fn centred_wheelset_is_symmetric_with(zhai: bool, pair: &Pair) {
         let c110 = validation_poses()
             .into_iter()
             .find(|p| p.id == "c110")
             .unwrap();
-        let l = press(&pair, Side::Left, &c110, None).unwrap();
-        let r = press(&pair, Side::Right, &c110, None).unwrap();
-        assert_eq!(l.lobes.len(), 2, "two tread lobes");
+        let l = press(pair, Side::Left, &c110, None).unwrap();
+        let r = press(pair, Side::Right, &c110, None).unwrap();
+        // the lobe search: two tread lobes; the Kik-Piotrowski zones: the tread's contact and
+        // the conformal band's (which hands nearly all its load to the tread's)
+        assert_eq!(l.lobes.len(), 2, "tread lobes");
+        if !zhai {
+            assert!(l.lobes[1].normal < 0.1 * l.lobes[0].normal, "{:?}", l.lobes);
+        }
         assert_eq!(l.lobes.len(), r.lobes.len());
         let close = |a: f64, b: f64, tol: f64| (a - b).abs() <= tol;
         assert!(close(l.approach, r.approach, 1e-12));
@@ -1504,9 +1529,10 @@ mod tests {
             y: -y5.y,
             ..y5.clone()
         };
-        let l = press(&pair, Side::Left, &y5, None).unwrap();
-        let r = press(&pair, Side::Right, &m, None).unwrap();
-        assert_eq!(l.lobes.len(), 2, "tread and flange root");
+        let l = press(pair, Side::Left, &y5, None).unwrap();
+        let r = press(pair, Side::Right, &m, None).unwrap();
+        assert!(!l.lobes.is_empty(), "tread and flange root");
+        assert_eq!(l.lobes.len(), r.lobes.len());
         assert!(close(l.approach, r.approach, 1e-12));
         for (a, b) in l.lobes.iter().zip(&r.lobes) {
             assert!(close(a.normal, b.normal, 1e-6 * a.normal));
@@ -1541,12 +1567,12 @@ mod tests {
     /// pressure p0 sqrt(1 - x^2/a^2 - y^2/b^2) integrating to N (midpoint rule).
     #[test]
     fn single_lobe_matches_hertz() {
-        let (_, pair) = default_pair();
+        let (o0, pair) = zhai_pair();
         let p = &pair.params.contact;
         let e_star = p.e / (2.0 * (1.0 - p.nu * p.nu));
         let o = Options {
             poses: validation_poses(),
-            ..parse(&[]).unwrap()
+            ..o0
         };
         let r = evaluate(&pair, &o).unwrap();
         let mut checked = 0;

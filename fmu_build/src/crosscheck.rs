@@ -181,7 +181,7 @@ pub fn run(o: &Opts, work: &Path) -> Result<PathBuf, String> {
         "# {MODEL_IDENTIFIER} {}: reference result\n\n\
          Co-simulation of the FMU's DefaultExperiment with default parameters: start 0 s, stop \
          {} s, communication step {DEFAULT_STEP_SIZE} s (the FMU's internal step is \
-         `solver.step`, 5e-5 s), no inputs (the `traction.torque[i]` inputs stay 0). Produced \
+         `solver.step`, 1e-4 s), no inputs (the `traction.torque[i]` inputs stay 0). Produced \
          by `fmu_build crosscheck` (`make cross-check`) through the FMI 2.0 C ABI of the \
          packaged linux64 binary; output every {} s.\n\n\
          The FMU is deterministic: the same binary gives the same result bit for bit. The \

@@ -104,11 +104,15 @@
 //! higher col over `eps D`). Every one of these blends is continuous in the pose, so the
 //! force does not jump when two zones merge, a minimum appears or merges into a col, or two
 //! minima swap being the deepest (the checks in `tests/contact_geometry.rs`). A contact is
-//! a run of strips with `f > 0` (a connected part of the virtual patch): its normal force
-//! `sum (pi / 2) (p0 / L0) h L^2`, its point the load centroid, its angle the direction of
-//! the summed strip normals (weighted by load), its penetration the largest in it, and for
-//! FASTSIM the ellipse of the same area with `a` the largest `L`. Separate zones do not
-//! interact elastically.
+//! a basin: the load of its strips, `sum (pi / 2) (p0 / L0) h L^2`, except the part
+//! `(1 - weight) ramp` that a basin of small prominence hands on to its deeper neighbour
+//! across its higher col (`ramp` from 0 when the neighbour is no deeper to 1 once it is
+//! deeper by the prominence), so a contact appears and vanishes with zero load and the creep
+//! forces stay continuous as well. Per contact: its point the load centroid, its angle the
+//! direction of the summed strip normals (weighted by load), its penetration the
+//! load-weighted depth of its basins, and for FASTSIM the ellipse of its area whose `a`
+//! gives the same load-weighted mean `L^2` (`0.8 a^2` on a Hertz ellipse). Separate zones
+//! do not interact elastically.
 //!
 //! Per contact:
 //! - `penetration = -g` (its share, above, for lobes of one zone), `gamma` the contact angle
@@ -356,6 +360,23 @@ pub struct GapMinimum {
     pub s_rail: f64,
     /// Normal gap (m), negative = penetration.
     pub gap: f64,
+}
+
+/// Drops the smallest items (by `key`, the first of equals) until at most [`MAX_CONTACTS`]
+/// are left, keeping the order of the rest; returns how many are left (at the front).
+fn keep_largest<T: Copy>(items: &mut [T], key: impl Fn(&T) -> f64) -> usize {
+    let mut k = items.len();
+    while k > MAX_CONTACTS {
+        let mut worst = 0;
+        for i in 1..k {
+            if key(&items[i]) < key(&items[worst]) {
+                worst = i;
+            }
+        }
+        items.copy_within(worst + 1..k, worst);
+        k -= 1;
+    }
+    k
 }
 
 /// Effective depths, virtual-penetration floors and basin links of one zone's minima
@@ -998,18 +1019,7 @@ impl WheelRailGeometry {
             }
         }
         // keep the deepest MAX_CONTACTS by effective penetration, in s order
-        while k > MAX_CONTACTS {
-            let mut worst = 0;
-            for i in 1..k {
-                if lobes[i].1 < lobes[worst].1 {
-                    worst = i;
-                }
-            }
-            for i in worst..k - 1 {
-                lobes[i] = lobes[i + 1];
-            }
-            k -= 1;
-        }
+        let k = keep_largest(&mut lobes[..k], |l| l.1);
         let mut cps = [ContactPoint::default(); MAX_CONTACTS];
         for (cp, (v, eff)) in cps.iter_mut().zip(lobes.iter().take(k)) {
             *cp = self.contact_point(side, &fr, wheel, v);
@@ -1144,50 +1154,80 @@ impl WheelRailGeometry {
                     *a = num / den;
                 }
             }
-            // sub-regions: runs of strips with f > 0
-            let mut j = 0;
-            while j < ZONE_STRIPS {
-                if st.f[j] <= 0.0 {
-                    j += 1;
-                    continue;
+            // the contacts: one per basin; a basin of small prominence hands part of its
+            // strips' load to the deeper neighbour across its higher col (all of it as it
+            // merges into that col, none while it is prominent), so contacts appear and
+            // vanish with zero load and the creep forces stay continuous too
+            let partner = |j: usize| {
+                let left = if j > 0 { col[j] } else { 0.0 };
+                let right = if j + 1 < m { col[j + 1] } else { 0.0 };
+                if left <= 0.0 && right <= 0.0 {
+                    None
+                } else if left >= right {
+                    Some(j - 1)
+                } else {
+                    Some(j + 1)
                 }
-                let (mut n, mut ns, mut sn, mut cn, mut area, mut lmax, mut pen, mut pmax) =
-                    (0.0, 0.0, 0.0, 0.0, 0.0, 0.0f64, 0.0f64, 0.0f64);
-                let (lo, mut hi) = (j, j);
-                while j < ZONE_STRIPS && st.f[j] > 0.0 {
-                    let a = amp[st.basin[j] as usize];
-                    let nj = 0.5 * PI * a * st.h[j] * st.l[j] * st.l[j];
-                    pmax = pmax.max(a * st.l[j]);
-                    n += nj;
-                    ns += nj * st.s[j];
-                    let (sa, ca) = st.angle[j].sin_cos();
-                    sn += nj * sa;
-                    cn += nj * ca;
-                    area += 2.0 * st.h[j] * st.l[j];
-                    lmax = lmax.max(st.l[j]);
-                    pen = pen.max(st.pen[j]);
-                    hi = j;
-                    j += 1;
+            };
+            // what basin j hands on: 1 - weight, times a ramp that is 0 when its partner is no
+            // deeper (two minima swapping depth keep their own) and 1 once the partner is
+            // deeper by the minimum's prominence (always as that vanishes)
+            let give = |j: usize| match partner(j) {
+                Some(k) => {
+                    let side_col = col[j].max(if j + 1 < m { col[j + 1] } else { 0.0 });
+                    let prom = (delta[j] - side_col).max(0.0);
+                    let lead = (delta[k] - delta[j]).max(0.0);
+                    let ramp = if lead >= prom { 1.0 } else { lead / prom };
+                    (1.0 - weight[j]) * ramp
+                }
+                None => 0.0,
+            };
+            let share = |k: usize, j: usize| {
+                if j == k {
+                    1.0 - give(j)
+                } else if partner(j) == Some(k) {
+                    give(j)
+                } else {
+                    0.0
+                }
+            };
+            for k in 0..m {
+                let (mut n, mut ns, mut sn, mut cn, mut area, mut l2, mut pen, mut pmax) =
+                    (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0f64);
+                for i in (0..ZONE_STRIPS).filter(|&i| st.f[i] > 0.0) {
+                    let j = st.basin[i] as usize;
+                    let w = share(k, j);
+                    if w <= 0.0 {
+                        continue;
+                    }
+                    let ni = w * 0.5 * PI * amp[j] * st.h[i] * st.l[i] * st.l[i];
+                    n += ni;
+                    ns += ni * st.s[i];
+                    let (sa, ca) = st.angle[i].sin_cos();
+                    sn += ni * sa;
+                    cn += ni * ca;
+                    area += w * 2.0 * st.h[i] * st.l[i];
+                    l2 += ni * st.l[i] * st.l[i];
+                    pen += ni * delta[j];
+                    pmax = pmax.max(amp[j] * st.l[i]);
                 }
                 if n <= 0.0 || nf == MAX_CANDIDATES {
                     continue;
-                }
-                // the zone's minima inside this sub-region set its depth
-                let (s_lo, s_hi) = (st.s[lo] - 0.5 * st.h[lo], st.s[hi] + 0.5 * st.h[hi]);
-                for m in zone.iter().filter(|m| m.0.s >= s_lo && m.0.s <= s_hi) {
-                    pen = pen.max(-m.0.g);
                 }
                 let v = self.sample(fr, wheel, ns / n);
                 let mut cp = self.contact_point(side, fr, wheel, &v);
                 cp.angle = sn.atan2(cn);
                 cp.curv_wheel_long = cp.angle.cos() / cp.rolling_radius;
-                cp.penetration = pen;
+                cp.penetration = pen / n;
+                // the half-length of the ellipse whose strips have the same load-weighted
+                // mean L^2 (int L^4 / int L^2 = 0.8 a^2 on a Hertz ellipse)
+                let a = (1.25 * l2 / n).sqrt();
                 cp.semi_hertz = SemiHertzPatch {
                     normal: n,
                     p_max: pmax,
                     area,
-                    a: lmax,
-                    b: area / (PI * lmax),
+                    a,
+                    b: area / (PI * a),
                     y_centroid: v.u,
                 };
                 found[nf] = (cp, n);
@@ -1195,18 +1235,7 @@ impl WheelRailGeometry {
             }
         }
         // keep the MAX_CONTACTS largest, in s order
-        while nf > MAX_CONTACTS {
-            let mut worst = 0;
-            for k in 1..nf {
-                if found[k].1 < found[worst].1 {
-                    worst = k;
-                }
-            }
-            for k in worst..nf - 1 {
-                found[k] = found[k + 1];
-            }
-            nf -= 1;
-        }
+        let nf = keep_largest(&mut found[..nf], |f| f.1);
         for (cp, _) in found.iter().take(nf) {
             out.push(*cp);
         }
