@@ -1044,7 +1044,7 @@ impl WheelRailGeometry {
         out: &mut ContactSet,
     ) {
         let eps = kik_piotrowski::EPSILON;
-        // sub-regions of all zones: (contact, normal force)
+        // the contacts of all zones: (contact, normal force)
         let mut found = [(ContactPoint::default(), 0.0f64); MAX_CANDIDATES];
         let mut nf = 0;
         let mut i = 0;
@@ -1071,8 +1071,7 @@ impl WheelRailGeometry {
             let (_, floor, _) = basin_floors(&delta[..m], &col[..m], eps);
             let mut st = self.zone_strips(fr, wheel, zone, &floor[..m]);
             // the depth of each basin: its minimum's, or a strip's where the search saw only
-            // one of two minima; the elastic approach is taken at the centre of the points
-            // within 5 % of that depth (continuous when two points swap being the deepest)
+            // one of two minima
             for i in 0..ZONE_STRIPS {
                 let k = st.basin[i] as usize;
                 delta[k] = delta[k].max(st.pen[i]);
