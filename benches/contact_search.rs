@@ -11,7 +11,9 @@ use locotrackwear::contact::geometry::WheelRailGeometry;
 use locotrackwear::contact::profile::{RailProfile, WheelProfile};
 use locotrackwear::contact::{ContactSet, RailPose, WheelsetPose};
 use locotrackwear::frame::Side;
-use locotrackwear::params::{ContactParams, TrackParams, NORMAL_LAW_KIK_PIOTROWSKI};
+use locotrackwear::params::{
+    ContactParams, TrackParams, NORMAL_LAW_KIK_PIOTROWSKI, NORMAL_LAW_ZHAI,
+};
 use std::hint::black_box;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -20,10 +22,14 @@ fn main() {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu_build/resources");
     let w = WheelProfile::from_csv_file(&dir.join("S1002_wheel.csv")).expect("wheel table");
     let r = RailProfile::from_csv_file(&dir.join("UIC60_rail.csv")).expect("rail table");
+    // the paper's lobe search (laws 0 and 1); the default law's zones are `kp` below
     let g = WheelRailGeometry::new(
         r,
         &w,
-        &ContactParams::default(),
+        &ContactParams {
+            normal_law: NORMAL_LAW_ZHAI,
+            ..ContactParams::default()
+        },
         &TrackParams::default(),
         0.625,
     )
@@ -89,7 +95,7 @@ fn main() {
     let mut zhai_ns = [0.0; 3];
     for (case, (name, ws, rp)) in cases.iter().chain(cases.iter()).enumerate() {
         let (g, law) = if case < 3 {
-            (&g, "")
+            (&g, ", lobe search")
         } else {
             (&kp, ", Kik-Piotrowski zones")
         };
