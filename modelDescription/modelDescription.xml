@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{4e397bfe-9236-8afb-4dee-710ae7d858a2}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" author="LocoTrackWear developers" version="0.1.0" copyright="Copyright 2026 LocoTrackWear developers" license="Apache-2.0" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{07b42860-9e72-4a33-c545-75a94e8c795d}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" author="LocoTrackWear developers" version="0.1.0" copyright="Copyright 2026 LocoTrackWear developers" license="Apache-2.0" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LocoTrackWear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -5704,8 +5704,8 @@
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1403 -->
-    <ScalarVariable name="contact.normal_law" valueReference="1402" description="Normal-force law: 2 (default) Kik-Piotrowski semi-Hertzian patch of each penetration zone from the gap across it, 0 Zhai&apos;s P = (delta/G)^1.5 with the empirical G(R) on the search&apos;s lobes (the paper), 1 the same with G of the contact&apos;s own Hertz ellipse (local curvatures)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="2"/>
+    <ScalarVariable name="contact.normal_law" valueReference="1402" description="Normal-force law: 2 (default) Kik-Piotrowski semi-Hertzian patch of each penetration zone from the gap across it, 0 Zhai&apos;s P = (delta/G)^1.5 with the empirical G(R) on the search&apos;s lobes (the paper), 1 the same with G of the contact&apos;s own Hertz ellipse (local curvatures), 3 the zones of 2 with each strip&apos;s pressure amplitude from the elastic approach at every strip (collocation: the lobe loads of conformal zones, about 2.5 times the cost per step)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="2"/>
     </ScalarVariable>
     <!-- index 1404 -->
     <ScalarVariable name="track.k_pr" valueReference="1403" description="Fastener roll stiffness per rail seat (rail roll relative to the sleeper); default = K_pv b_f^2/12 of the Table 2 pad (assumed)" causality="parameter" variability="fixed" initial="exact">

@@ -78,6 +78,7 @@ use crate::contact::{ContactPoint, ContactSet, RailPose, WheelsetPose, MAX_CONTA
 use crate::frame::Side;
 use crate::params::{
     is_large_step, Params, COUPLING_IMPLICIT, NORMAL_LAW_HERTZ, NORMAL_LAW_KIK_PIOTROWSKI,
+    NORMAL_LAW_ZONE_STRIPS,
 };
 use crate::track::irregularity::{Irregularity, IrregularitySample};
 use crate::track::rigid::Track;
@@ -246,7 +247,7 @@ pub fn normal_law_g(cp: &ContactPoint, p: &Params, nominal: f64) -> f64 {
             return hertz::hertz_g(ca, cb, p.contact.e, p.contact.nu);
         }
         // the constant that gives the semi-Hertzian patch's force at the searched depth
-        NORMAL_LAW_KIK_PIOTROWSKI => {
+        NORMAL_LAW_KIK_PIOTROWSKI | NORMAL_LAW_ZONE_STRIPS => {
             let n = cp.semi_hertz.normal;
             return if n > 0.0 {
                 cp.penetration / n.cbrt().powi(2)
@@ -268,7 +269,7 @@ pub fn normal_law_g(cp: &ContactPoint, p: &Params, nominal: f64) -> f64 {
 /// equivalent ellipse scaled to this force as Hertz's (`a, b ~ N^(1/3)`).
 pub fn contact_ellipse(cp: &ContactPoint, normal: f64, p: &Params) -> hertz::HertzEllipse {
     let semi = &cp.semi_hertz;
-    if p.contact.normal_law == NORMAL_LAW_KIK_PIOTROWSKI && semi.normal > 0.0 {
+    if p.contact.uses_zones() && semi.normal > 0.0 {
         let f = (normal / semi.normal).cbrt();
         hertz::HertzEllipse {
             a: semi.a * f,

@@ -446,11 +446,25 @@ pub struct ContactParams {
     /// 11 % where Zhai's law is off by up to 37 %, docs/validation/contact.md) or
     /// [`NORMAL_LAW_ZHAI`] (the paper's `P = (delta/G)^1.5` with Zhai's empirical `G(R)` on
     /// the lobes of the search) or [`NORMAL_LAW_HERTZ`] (the same form with the constant of the
-    /// contact's own Hertz ellipse, from its local curvatures; `crate::contact::hertz`).
+    /// contact's own Hertz ellipse, from its local curvatures; `crate::contact::hertz`) or
+    /// [`NORMAL_LAW_ZONE_STRIPS`] (the zones with a pressure amplitude per strip by collocation
+    /// of the elastic approach at every strip: the load split of conformal zones closer to
+    /// CONTACT's, at a higher cost).
     pub normal_law: i32,
     /// FASTSIM grid: cells along the rolling direction, strips across.
     pub fastsim_nx: u32,
     pub fastsim_ny: u32,
+}
+
+impl ContactParams {
+    /// Whether the normal contact comes from whole penetration zones (the Kik-Piotrowski laws,
+    /// [`NORMAL_LAW_KIK_PIOTROWSKI`] and [`NORMAL_LAW_ZONE_STRIPS`]).
+    pub fn uses_zones(&self) -> bool {
+        matches!(
+            self.normal_law,
+            NORMAL_LAW_KIK_PIOTROWSKI | NORMAL_LAW_ZONE_STRIPS
+        )
+    }
 }
 
 impl Default for ContactParams {
@@ -538,6 +552,9 @@ pub const NORMAL_LAW_HERTZ: i32 = 1;
 /// `contact.normal_law`: Kik-Piotrowski semi-Hertzian patch of each penetration zone from the
 /// gap across it (the default).
 pub const NORMAL_LAW_KIK_PIOTROWSKI: i32 = 2;
+/// `contact.normal_law`: the Kik-Piotrowski zones with every strip's pressure amplitude from
+/// the elastic approach at every strip (collocation; the lobe loads of conformal zones).
+pub const NORMAL_LAW_ZONE_STRIPS: i32 = 3;
 
 /// `solver.coupling`: explicit wheel/rail coupling (the reference scheme).
 pub const COUPLING_EXPLICIT: i32 = 0;

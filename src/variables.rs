@@ -800,7 +800,7 @@ pub fn build_table() -> Vec<VariableDef> {
             out_d(t, &format!("{p}.flange_slope"), "m", "mm", "Flange slope qR of the current profile (EN 15313: from the Sd point to 2 mm below the flange tip)", |o, ix| o.wheelset[ix.ws].wheel[ix.side].flange_slope, ix);
         }
     }
-    integer(t, "contact.normal_law", 0, 2, "Normal-force law: 2 (default) Kik-Piotrowski semi-Hertzian patch of each penetration zone from the gap across it, 0 Zhai's P = (delta/G)^1.5 with the empirical G(R) on the search's lobes (the paper), 1 the same with G of the contact's own Hertz ellipse (local curvatures)", |p| p.contact.normal_law, |p, v| p.contact.normal_law = v);
+    integer(t, "contact.normal_law", 0, 3, "Normal-force law: 2 (default) Kik-Piotrowski semi-Hertzian patch of each penetration zone from the gap across it, 0 Zhai's P = (delta/G)^1.5 with the empirical G(R) on the search's lobes (the paper), 1 the same with G of the contact's own Hertz ellipse (local curvatures), 3 the zones of 2 with each strip's pressure amplitude from the elastic approach at every strip (collocation: the lobe loads of conformal zones, about 2.5 times the cost per step)", |p| p.contact.normal_law, |p, v| p.contact.normal_law = v);
     // fastener roll restraint (docs/track.md, "Fastener roll restraint")
     real(t, "track.k_pr", "N.m/rad", 0.0, 1e9, "Fastener roll stiffness per rail seat (rail roll relative to the sleeper); default = K_pv b_f^2/12 of the Table 2 pad (assumed)", |p| p.track.k_pr, |p, v| p.track.k_pr = v);
     real(t, "track.c_pr", "N.m.s/rad", 0.0, 1e7, "Fastener roll damping per rail seat; default = C_pv b_f^2/12 of the Table 2 pad (assumed)", |p| p.track.c_pr, |p, v| p.track.c_pr = v);

@@ -6,6 +6,7 @@
 
 use locotrackwear::params::{
     Params, COUPLING_EXPLICIT, COUPLING_IMPLICIT, NORMAL_LAW_HERTZ, NORMAL_LAW_KIK_PIOTROWSKI,
+    NORMAL_LAW_ZONE_STRIPS,
 };
 use locotrackwear::simulation::Simulation;
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -43,7 +44,11 @@ fn step_loop_allocates_nothing_between_revolutions() {
         p.solver.coupling = coupling;
         allocation_free(p);
     }
-    for law in [NORMAL_LAW_HERTZ, NORMAL_LAW_KIK_PIOTROWSKI] {
+    for law in [
+        NORMAL_LAW_HERTZ,
+        NORMAL_LAW_KIK_PIOTROWSKI,
+        NORMAL_LAW_ZONE_STRIPS,
+    ] {
         let mut p = Params::default();
         p.contact.normal_law = law;
         allocation_free(p);

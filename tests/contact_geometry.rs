@@ -9,7 +9,7 @@ use locotrackwear::contact::profile::{ProfileError, RailProfile, WheelProfile};
 use locotrackwear::contact::{ContactSet, RailPose, WheelsetPose};
 use locotrackwear::frame::Side;
 use locotrackwear::params::{
-    ContactParams, TrackParams, NORMAL_LAW_KIK_PIOTROWSKI, NORMAL_LAW_ZHAI,
+    ContactParams, TrackParams, NORMAL_LAW_KIK_PIOTROWSKI, NORMAL_LAW_ZHAI, NORMAL_LAW_ZONE_STRIPS,
 };
 use std::path::PathBuf;
 
@@ -903,7 +903,15 @@ fn normal_contact_is_continuous_across_flange_root_and_flank() {
 /// dropped the force to zero.
 #[test]
 fn kik_piotrowski_zones_are_continuous_from_tread_to_flank() {
-    let (g, w) = kik_piotrowski_geometry();
+    // one pressure amplitude per zone (2) and one per strip by collocation (3)
+    for law in [NORMAL_LAW_KIK_PIOTROWSKI, NORMAL_LAW_ZONE_STRIPS] {
+        println!("contact.normal_law = {law}");
+        zones_are_continuous_from_tread_to_flank(law);
+    }
+}
+
+fn zones_are_continuous_from_tread_to_flank(law: i32) {
+    let (g, w) = geometry_with_law(law);
     let side = Side::Left;
     let sg = side.sigma();
     for (ry, roll) in [(0.0, 0.0), (1.75e-3, 6.5e-3)] {

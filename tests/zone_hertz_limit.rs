@@ -26,7 +26,9 @@ use locotrackwear::contact::kik_piotrowski::EPSILON;
 use locotrackwear::contact::profile::{RailProfile, WheelProfile};
 use locotrackwear::contact::{ContactSet, RailPose, WheelsetPose};
 use locotrackwear::frame::Side;
-use locotrackwear::params::{ContactParams, TrackParams, NORMAL_LAW_KIK_PIOTROWSKI};
+use locotrackwear::params::{
+    ContactParams, TrackParams, NORMAL_LAW_KIK_PIOTROWSKI, NORMAL_LAW_ZONE_STRIPS,
+};
 use std::f64::consts::PI;
 
 /// Circular arc `z(y)` of radius `r` (m; > 0 convex, bulging towards the other body, < 0
@@ -50,6 +52,16 @@ fn arc(r: f64, half: f64) -> (Vec<f64>, Vec<f64>) {
 
 /// The zone contacts of the left wheel at `depth` below touching, centred wheelset.
 fn zone_contact(rail_r: f64, wheel_r: f64, depth: f64) -> (ContactSet, ContactParams) {
+    zone_contact_with(NORMAL_LAW_KIK_PIOTROWSKI, rail_r, wheel_r, depth)
+}
+
+/// [`zone_contact`] with the normal-force law `law` (2 or 3).
+fn zone_contact_with(
+    law: i32,
+    rail_r: f64,
+    wheel_r: f64,
+    depth: f64,
+) -> (ContactSet, ContactParams) {
     // the crown arc over +-30 mm and steep sides down to 40 mm below the crown (the gauge
     // face the geometry places the rail by, far from the contact)
     let (mut y, mut z) = arc(rail_r, 0.030);
@@ -70,7 +82,7 @@ fn zone_contact(rail_r: f64, wheel_r: f64, depth: f64) -> (ContactSet, ContactPa
     }
     let wheel = WheelProfile::from_points_with_flange_back(&s, &r, 0.070).expect("wheel arc");
     let cp = ContactParams {
-        normal_law: NORMAL_LAW_KIK_PIOTROWSKI,
+        normal_law: law,
         ..ContactParams::default()
     };
     let g = WheelRailGeometry::new(rail, &wheel, &cp, &TrackParams::default(), 0.625)
@@ -140,6 +152,42 @@ fn zones_reproduce_hertz_on_circular_profiles() {
             assert!(err_kp.abs() < 0.01, "area against the closed form {err_kp}");
             assert!(err_n.abs() < 0.06, "force {err_n}");
             assert!(err_area > 0.0 && err_area < 0.2, "area {err_area}");
+        }
+    }
+}
+
+/// Strip collocation (`contact.normal_law = 3`) in the Hertz limit: every strip's amplitude
+/// from the elastic approach at its centre. On a paraboloid gap Hertz's pressure satisfies
+/// that condition at every point, so with `eps = 1/2` the collocation would return Hertz's
+/// pressure on Hertz's patch; with the zones' `eps = 0.55` the patch is wider and its edge
+/// strips are unloaded or lightly loaded. Checked: the force within 5 % of Hertz at the same
+/// approach (the collocation meets the approach of each strip, not only of the deepest
+/// point). Measured: +0.9 .. +4.4 % (one amplitude per zone: +4.9 .. +5.4 %).
+#[test]
+fn strip_collocation_reproduces_hertz_on_circular_profiles() {
+    for wheel_r in [-0.4, -1.0, 1e3, 1.0] {
+        for depth in [3e-5, 8e-5] {
+            let (set, p) = zone_contact_with(NORMAL_LAW_ZONE_STRIPS, 0.3, wheel_r, depth);
+            assert_eq!(set.count, 1, "wheel {wheel_r} m, {depth} m: one contact");
+            let c = &set.points[0];
+            let (ca, cb) = (
+                0.5 * c.curv_wheel_long,
+                0.5 * (c.curv_wheel_lat + c.curv_rail_lat),
+            );
+            let n_h = hertz::normal_force(c.penetration, hertz::hertz_g(ca, cb, p.e, p.nu));
+            let (kp_set, _) = zone_contact(0.3, wheel_r, depth);
+            let n_kp = kp_set.points[0].semi_hertz.normal;
+            let err = c.semi_hertz.normal / n_h - 1.0;
+            println!(
+                "wheel {wheel_r:7.1} m, B/A {:.2}, {:.0} um: collocation {:.0} N, Hertz {n_h:.0} N \
+                 ({:+.2} %), one amplitude per zone {n_kp:.0} N ({:+.2} %)",
+                cb / ca,
+                c.penetration * 1e6,
+                c.semi_hertz.normal,
+                err * 100.0,
+                (n_kp / n_h - 1.0) * 100.0
+            );
+            assert!(err.abs() < 0.05, "collocation against Hertz {err}");
         }
     }
 }

@@ -51,7 +51,9 @@ use locotrackwear::contact::{ContactPoint, ContactSet, PressureLobes, RailPose, 
 use locotrackwear::coupling;
 use locotrackwear::frame::Side;
 use locotrackwear::params::Params;
-use locotrackwear::params::{NORMAL_LAW_HERTZ, NORMAL_LAW_KIK_PIOTROWSKI, NORMAL_LAW_ZHAI};
+use locotrackwear::params::{
+    NORMAL_LAW_HERTZ, NORMAL_LAW_KIK_PIOTROWSKI, NORMAL_LAW_ZHAI, NORMAL_LAW_ZONE_STRIPS,
+};
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::fs;
@@ -61,7 +63,7 @@ use std::path::{Path, PathBuf};
 pub const USAGE: &str = "usage: fmu_build contact [--wheel NAME|FILE] [--rail NAME|FILE] \
 [--inclination RAD|1:N] [--gauge M] [--flange-back M] [--gauge-depth M] [--r0 M] \
 [--poses FILE | --y-mm Y,...] [--roll-mrad R] [--yaw-mrad Y] [--load-kN P | --approach-mm D] \
-[--creep CX,CY,SPIN]... [--friction MU] [--hertz-conical] [--normal-law zhai|hertz|kik-piotrowski] [--sweep] [--sweep-range MIN,MAX,STEP] \
+[--creep CX,CY,SPIN]... [--friction MU] [--hertz-conical] [--normal-law zhai|hertz|kik-piotrowski|zone-strips] [--sweep] [--sweep-range MIN,MAX,STEP] \
 [--amplitudes-mm A,...] [--no-plots] [--out DIR]";
 
 /// Largest approach tried when bracketing the load (m).
@@ -91,7 +93,7 @@ pub struct Options {
     pub plots: bool,
     /// Zhai's conical-tread fit of G (`contact.hertz_conical`).
     pub hertz_conical: bool,
-    /// `contact.normal_law` (0 Zhai, 1 Hertz, 2 Kik-Piotrowski).
+    /// `contact.normal_law` (0 Zhai, 1 Hertz, 2 Kik-Piotrowski, 3 zones with strip collocation).
     pub normal_law: i32,
     pub out: PathBuf,
     /// `--poses` source, for the report.
@@ -308,11 +310,10 @@ pub fn parse(args: &[String]) -> Result<Options, String> {
                     "zhai" | "0" => NORMAL_LAW_ZHAI,
                     "hertz" | "1" => NORMAL_LAW_HERTZ,
                     "kik-piotrowski" | "2" => NORMAL_LAW_KIK_PIOTROWSKI,
-                    _ => {
-                        return Err(format!(
-                            "--normal-law: unknown {v:?} (zhai, hertz or kik-piotrowski)"
-                        ))
-                    }
+                    "zone-strips" | "3" => NORMAL_LAW_ZONE_STRIPS,
+                    _ => return Err(format!(
+                        "--normal-law: unknown {v:?} (zhai, hertz, kik-piotrowski or zone-strips)"
+                    )),
                 };
             }
             "--friction" => {
@@ -887,6 +888,7 @@ pub fn evaluate(pair: &Pair, o: &Options) -> Result<ResultJson, String> {
             normal_law: match p.contact.normal_law {
                 NORMAL_LAW_HERTZ => "hertz",
                 NORMAL_LAW_KIK_PIOTROWSKI => "kik-piotrowski",
+                NORMAL_LAW_ZONE_STRIPS => "zone-strips",
                 _ => "zhai",
             },
             hertz_conical: p.contact.hertz_conical,

@@ -136,7 +136,7 @@ use super::kik_piotrowski::{self, SemiHertzPatch};
 use super::profile::{RailProfile, WheelProfile};
 use super::{ContactPoint, ContactSet, PressureLobes, RailPose, WheelsetPose, MAX_CONTACTS};
 use crate::frame::Side;
-use crate::params::{ContactParams, TrackParams, NORMAL_LAW_KIK_PIOTROWSKI};
+use crate::params::{ContactParams, TrackParams, NORMAL_LAW_ZONE_STRIPS};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -168,6 +168,10 @@ pub struct WheelRailGeometry {
     /// (`contact.normal_law = 2`), else `None`.
     #[serde(default)]
     semi_hertz: Option<f64>,
+    /// Each strip of a zone gets its own pressure amplitude by collocation of the elastic
+    /// approach at every strip (`contact.normal_law = 3`, see the module doc).
+    #[serde(default)]
+    strip_collocation: bool,
 }
 
 /// Strips of the Kik-Piotrowski patch of one penetration zone.
@@ -505,6 +509,138 @@ fn basin_floors(
     (depth, floor, link)
 }
 
+/// Per-strip pressure amplitudes `p0_i / L_i` of one zone by collocation (`contact.normal_law
+/// = 3`): the elastic approach at the centre of every loaded strip equals its penetration,
+/// `sum_c phi_rc K_rc q_c = pi E* pen_r`, `K_rc` the displacement integral of strip `c` (its
+/// semi-elliptic pressure of half-length `L_c`) at the centre of strip `r`, and `phi_rc` the
+/// link of their basins (1 within a basin; 0 when their col just penetrates, so that two
+/// zones that merge start without interaction). Strips whose amplitude comes out negative
+/// are unloaded and the rest solved again (active set, at most [`ZONE_STRIPS`] passes).
+/// `None` when a system is singular (the caller keeps the basins' amplitudes). Dense
+/// Gaussian elimination on the stack, no allocation.
+fn collocated_amplitudes(
+    st: &ZoneStrips,
+    phi: &[[f64; MAX_CANDIDATES]; MAX_CANDIDATES],
+    e_star: f64,
+) -> Option<[f64; ZONE_STRIPS]> {
+    let mut active = [false; ZONE_STRIPS];
+    for (i, a) in active.iter_mut().enumerate() {
+        *a = st.f[i] > 0.0 && st.h[i] > 0.0;
+    }
+    let mut kmat = [[0.0f64; ZONE_STRIPS]; ZONE_STRIPS];
+    for r in (0..ZONE_STRIPS).filter(|&r| active[r]) {
+        for c in (0..ZONE_STRIPS).filter(|&c| active[c]) {
+            let link = phi[st.basin[r] as usize][st.basin[c] as usize];
+            if link > 0.0 {
+                let (lo, hi) = (st.y[c] - 0.5 * st.h[c], st.y[c] + 0.5 * st.h[c]);
+                kmat[r][c] =
+                    link * kik_piotrowski::strip_integral(st.l[c], lo - st.y[r], hi - st.y[r]);
+            }
+        }
+    }
+    let mut q = [0.0; ZONE_STRIPS];
+    for _ in 0..ZONE_STRIPS {
+        let mut idx = [0usize; ZONE_STRIPS];
+        let mut n = 0;
+        for i in (0..ZONE_STRIPS).filter(|&i| active[i]) {
+            idx[n] = i;
+            n += 1;
+        }
+        if n == 0 {
+            return Some(q);
+        }
+        let mut a = [[0.0f64; ZONE_STRIPS]; ZONE_STRIPS];
+        let mut b = [0.0f64; ZONE_STRIPS];
+        for r in 0..n {
+            for c in 0..n {
+                a[r][c] = kmat[idx[r]][idx[c]];
+            }
+            b[r] = PI * e_star * st.pen[idx[r]];
+        }
+        // Gaussian elimination with partial pivoting
+        for c in 0..n {
+            let piv = (c..n).fold(c, |p, r| if a[r][c].abs() > a[p][c].abs() { r } else { p });
+            if !(a[piv][c].abs() > 0.0) {
+                return None;
+            }
+            a.swap(c, piv);
+            b.swap(c, piv);
+            for r in c + 1..n {
+                let f = a[r][c] / a[c][c];
+                for k in c..n {
+                    a[r][k] -= f * a[c][k];
+                }
+                b[r] -= f * b[c];
+            }
+        }
+        let mut x = [0.0f64; ZONE_STRIPS];
+        for c in (0..n).rev() {
+            let mut v = b[c];
+            for k in c + 1..n {
+                v -= a[c][k] * x[k];
+            }
+            x[c] = v / a[c][c];
+        }
+        if !x[..n].iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        let mut unloaded = false;
+        for (r, &i) in idx[..n].iter().enumerate() {
+            if x[r] < 0.0 {
+                active[i] = false;
+                q[i] = 0.0;
+                unloaded = true;
+            } else {
+                q[i] = x[r];
+            }
+        }
+        if !unloaded {
+            break;
+        }
+    }
+    Some(q)
+}
+
+/// The pressure lobe of each strip of a zone with `m` basins (validation output): its basin,
+/// or with `by_line_load` the basins' peaks of the line load `q L^2` split at its smallest
+/// strip between two neighbouring peaks (that strip goes with the left one).
+fn pressure_lobe_of_strips(
+    st: &ZoneStrips,
+    m: usize,
+    by_line_load: bool,
+    amp_of: impl Fn(usize) -> f64,
+) -> [u8; ZONE_STRIPS] {
+    let mut lobe = st.basin;
+    if !by_line_load {
+        return lobe;
+    }
+    let line = |i: usize| {
+        if st.f[i] > 0.0 {
+            amp_of(i) * st.l[i] * st.l[i]
+        } else {
+            0.0
+        }
+    };
+    let mut peak = [usize::MAX; MAX_CANDIDATES];
+    for i in 0..ZONE_STRIPS {
+        let b = st.basin[i] as usize;
+        if peak[b] == usize::MAX || line(i) > line(peak[b]) {
+            peak[b] = i;
+        }
+    }
+    for j in 0..m.saturating_sub(1) {
+        let (a, b) = (peak[j], peak[j + 1]);
+        if a == usize::MAX || b == usize::MAX || a >= b {
+            continue;
+        }
+        let low = (a..=b).fold(a, |p, i| if line(i) < line(p) { i } else { p });
+        for (i, l) in lobe.iter_mut().enumerate().take(b + 1).skip(a) {
+            *l = if i <= low { j as u8 } else { (j + 1) as u8 };
+        }
+    }
+    lobe
+}
+
 impl WheelRailGeometry {
     /// Places the rails and finds the wheelset reference height (see the module doc).
     pub fn new(
@@ -612,8 +748,10 @@ impl WheelRailGeometry {
             tc_z,
             z_ref: r0,
             scan_step: SCAN_STEP,
-            semi_hertz: (contact.normal_law == NORMAL_LAW_KIK_PIOTROWSKI)
+            semi_hertz: contact
+                .uses_zones()
                 .then(|| contact.e / (2.0 * (1.0 - contact.nu * contact.nu))),
+            strip_collocation: contact.normal_law == NORMAL_LAW_ZONE_STRIPS,
         };
         // reference height: lower the centred wheelset until the nominal profile just touches
         let ws = WheelsetPose::default();
@@ -1363,6 +1501,17 @@ impl WheelRailGeometry {
                     *a = num / den;
                 }
             }
+            // with strip collocation every strip has its own amplitude (the basins' blend is
+            // the fallback should the collocation fail)
+            let collocated = if self.strip_collocation {
+                collocated_amplitudes(&st, &phi, e_star)
+            } else {
+                None
+            };
+            let amp_of = |i: usize| match &collocated {
+                Some(q) => q[i],
+                None => amp[st.basin[i] as usize],
+            };
             // the contacts: one per basin; a basin of small prominence hands part of its
             // strips' load to the deeper neighbour across its higher col (all of it as it
             // merges into that col, none while it is prominent), so contacts appear and
@@ -1402,13 +1551,15 @@ impl WheelRailGeometry {
                 }
             };
             if let Some(lobes) = lobes.as_deref_mut() {
-                // the basins' own loads (validation output only)
-                for (j, &amp_j) in amp.iter().enumerate().take(m) {
+                // the basins' own loads (validation output only); with strip collocation
+                // split at the minima of the line load between the basins' peaks, the rule of
+                // CONTACT's lobe split
+                let lobe_of = pressure_lobe_of_strips(&st, m, collocated.is_some(), amp_of);
+                for j in 0..m {
                     let (mut n, mut nu, mut ns) = (0.0, 0.0, 0.0);
-                    for i in
-                        (0..ZONE_STRIPS).filter(|&i| st.f[i] > 0.0 && st.basin[i] as usize == j)
+                    for i in (0..ZONE_STRIPS).filter(|&i| st.f[i] > 0.0 && lobe_of[i] as usize == j)
                     {
-                        let ni = 0.5 * PI * amp_j * st.h[i] * st.l[i] * st.l[i];
+                        let ni = 0.5 * PI * amp_of(i) * st.h[i] * st.l[i] * st.l[i];
                         n += ni;
                         nu += ni * st.pts[i].0;
                         ns += ni * st.s[i];
@@ -1431,7 +1582,7 @@ impl WheelRailGeometry {
                     if w <= 0.0 {
                         continue;
                     }
-                    let ni = w * 0.5 * PI * amp[j] * st.h[i] * st.l[i] * st.l[i];
+                    let ni = w * 0.5 * PI * amp_of(i) * st.h[i] * st.l[i] * st.l[i];
                     n += ni;
                     ns += ni * st.s[i];
                     let (sa, ca) = st.dir[i];
@@ -1440,7 +1591,7 @@ impl WheelRailGeometry {
                     area += w * 2.0 * st.h[i] * st.l[i];
                     l2 += ni * st.l[i] * st.l[i];
                     pen += ni * delta[j];
-                    pmax = pmax.max(amp[j] * st.l[i]);
+                    pmax = pmax.max(amp_of(i) * st.l[i]);
                 }
                 if n <= 0.0 || nf == MAX_CANDIDATES {
                     continue;
