@@ -1588,7 +1588,10 @@ impl WheelRailGeometry {
                     let (sa, ca) = st.dir[i];
                     sn += ni * sa;
                     cn += ni * ca;
-                    area += w * 2.0 * st.h[i] * st.l[i];
+                    // a strip that the collocation unloads is not in contact
+                    if collocated.is_none() || amp_of(i) > 0.0 {
+                        area += w * 2.0 * st.h[i] * st.l[i];
+                    }
                     l2 += ni * st.l[i] * st.l[i];
                     pen += ni * delta[j];
                     pmax = pmax.max(amp_of(i) * st.l[i]);
