@@ -10,13 +10,16 @@
 //! 5e-5 s (the default of session 6) measured in the same run (speed-up ratios), the default
 //! wear sampling (1 ms) against every-step sampling, the time per internal step split into
 //! contact search, FASTSIM + wear, the implicit coupling solve, track and vehicle, and how the
-//! cost per step grows with the number of rail modes, the window length, the normal law and
+//! cost per step grows with the number of rail modes, the window length, the normal law (the
+//! zones with strip collocation among them) and
 //! the FASTSIM grid (as ratios to the flexible track at 1e-4 s, the step at which every one of
 //! them runs), and FASTSIM's AVX cell loop against its scalar loop (bit-identical results).
 //! Set `LTW_BENCH_SECONDS` to change the simulated time per case (default 1 s, after 0.2 s of
 //! running in).
 
-use locotrackwear::params::{Params, COUPLING_EXPLICIT, NORMAL_LAW_HERTZ, NORMAL_LAW_ZHAI};
+use locotrackwear::params::{
+    Params, COUPLING_EXPLICIT, NORMAL_LAW_HERTZ, NORMAL_LAW_ZHAI, NORMAL_LAW_ZONE_STRIPS,
+};
 use locotrackwear::simulation::Simulation;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -205,7 +208,11 @@ fn main() {
         rigid_4.rtf / prev_rigid.rtf
     );
     println!("-- cost of the normal-force laws (contact.normal_law; ratio of us/step to 1e-4 s)");
-    for (law, name) in [(NORMAL_LAW_ZHAI, "zhai"), (NORMAL_LAW_HERTZ, "hertz")] {
+    for (law, name) in [
+        (NORMAL_LAW_ZHAI, "zhai"),
+        (NORMAL_LAW_HERTZ, "hertz"),
+        (NORMAL_LAW_ZONE_STRIPS, "zones with strip collocation"),
+    ] {
         let mut p = step_1e4.clone();
         p.contact.normal_law = law;
         let r = run(&format!("normal law {name}"), p, seconds * 0.5);

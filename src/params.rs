@@ -648,7 +648,8 @@ impl TrackParams {
 impl Params {
     /// The internal integration step (s): `solver.step`, or where that is 0 the largest step
     /// measured within every tolerance of the accuracy table (`docs/solver.md`):
-    /// [`AUTO_STEP_RIGID`] on rigid track with the Kik-Piotrowski zones, [`AUTO_STEP_FLEXIBLE`]
+    /// [`AUTO_STEP_RIGID`] on rigid track with the Kik-Piotrowski zones (one amplitude per
+    /// basin, [`NORMAL_LAW_KIK_PIOTROWSKI`]; strip collocation misses at 2e-4 s), [`AUTO_STEP_FLEXIBLE`]
     /// on flexible track with the zones, the implicit coupling and rail modes no denser than
     /// the defaults', else [`AUTO_STEP`].
     pub fn internal_step(&self) -> f64 {
@@ -688,6 +689,10 @@ mod tests {
         assert_eq!(with(&|q| q.track.flexible = false), AUTO_STEP_RIGID);
         assert_eq!(with(&|q| q.solver.coupling = COUPLING_EXPLICIT), AUTO_STEP);
         assert_eq!(with(&|q| q.contact.normal_law = NORMAL_LAW_ZHAI), AUTO_STEP);
+        assert_eq!(
+            with(&|q| q.contact.normal_law = NORMAL_LAW_ZONE_STRIPS),
+            AUTO_STEP
+        );
         // denser rail modes than the defaults' (measured unstable at 2e-4 s): 1e-4 s
         assert_eq!(with(&|q| q.track.modes_vertical = 100), AUTO_STEP);
         assert_eq!(with(&|q| q.track.window_length = 20.0), AUTO_STEP);

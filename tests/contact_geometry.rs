@@ -55,10 +55,6 @@ fn lobe_geometry() -> (WheelRailGeometry, WheelProfile) {
     geometry_with_law(NORMAL_LAW_ZHAI)
 }
 
-/// The Kik-Piotrowski zones (`contact.normal_law = 2`, the default).
-fn kik_piotrowski_geometry() -> (WheelRailGeometry, WheelProfile) {
-    geometry_with_law(NORMAL_LAW_KIK_PIOTROWSKI)
-}
 
 fn read_cols(path: &PathBuf) -> Vec<Vec<f64>> {
     let t = std::fs::read_to_string(path).unwrap();

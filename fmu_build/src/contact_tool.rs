@@ -311,9 +311,11 @@ pub fn parse(args: &[String]) -> Result<Options, String> {
                     "hertz" | "1" => NORMAL_LAW_HERTZ,
                     "kik-piotrowski" | "2" => NORMAL_LAW_KIK_PIOTROWSKI,
                     "zone-strips" | "3" => NORMAL_LAW_ZONE_STRIPS,
-                    _ => return Err(format!(
+                    _ => {
+                        return Err(format!(
                         "--normal-law: unknown {v:?} (zhai, hertz, kik-piotrowski or zone-strips)"
-                    )),
+                    ))
+                    }
                 };
             }
             "--friction" => {

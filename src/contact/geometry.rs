@@ -140,6 +140,10 @@ use crate::params::{ContactParams, TrackParams, NORMAL_LAW_ZONE_STRIPS};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
+/// The collocation system of one zone's strips (`contact.normal_law = 3`).
+type StripMatrix = nalgebra::SMatrix<f64, ZONE_STRIPS, ZONE_STRIPS>;
+type StripVector = nalgebra::SVector<f64, ZONE_STRIPS>;
+
 /// Scan step of the gap along `s_w` (m).
 pub const SCAN_STEP: f64 = 1.0e-3;
 /// `search` samples the scan midpoints only where the cubic Hermite estimate of the gap
@@ -517,7 +521,7 @@ fn basin_floors(
 /// zones that merge start without interaction). Strips whose amplitude comes out negative
 /// are unloaded and the rest solved again (active set, at most [`ZONE_STRIPS`] passes).
 /// `None` when a system is singular (the caller keeps the basins' amplitudes). Dense
-/// Gaussian elimination on the stack, no allocation.
+/// LU (nalgebra, fixed size, on the stack), no allocation.
 fn collocated_amplitudes(
     st: &ZoneStrips,
     phi: &[[f64; MAX_CANDIDATES]; MAX_CANDIDATES],
@@ -531,7 +535,11 @@ fn collocated_amplitudes(
     for r in (0..ZONE_STRIPS).filter(|&r| active[r]) {
         for c in (0..ZONE_STRIPS).filter(|&c| active[c]) {
             let link = phi[st.basin[r] as usize][st.basin[c] as usize];
-            if link > 0.0 {
+            if r == c {
+                // the strip at its own centre: the two halves of the singular strip are equal
+                kmat[r][c] =
+                    2.0 * kik_piotrowski::kernel_integral_from_zero(st.l[c], 0.5 * st.h[c]);
+            } else if link > 0.0 {
                 let (lo, hi) = (st.y[c] - 0.5 * st.h[c], st.y[c] + 0.5 * st.h[c]);
                 kmat[r][c] =
                     link * kik_piotrowski::strip_integral(st.l[c], lo - st.y[r], hi - st.y[r]);
@@ -540,58 +548,38 @@ fn collocated_amplitudes(
     }
     let mut q = [0.0; ZONE_STRIPS];
     for _ in 0..ZONE_STRIPS {
-        let mut idx = [0usize; ZONE_STRIPS];
-        let mut n = 0;
-        for i in (0..ZONE_STRIPS).filter(|&i| active[i]) {
-            idx[n] = i;
-            n += 1;
-        }
-        if n == 0 {
-            return Some(q);
-        }
-        let mut a = [[0.0f64; ZONE_STRIPS]; ZONE_STRIPS];
-        let mut b = [0.0f64; ZONE_STRIPS];
-        for r in 0..n {
-            for c in 0..n {
-                a[r][c] = kmat[idx[r]][idx[c]];
+        // the loaded strips' equations; an unloaded strip's row and column are the identity
+        let a = StripMatrix::from_fn(|r, c| {
+            if active[r] && active[c] {
+                kmat[r][c]
+            } else if r == c {
+                1.0
+            } else {
+                0.0
             }
-            b[r] = PI * e_star * st.pen[idx[r]];
-        }
-        // Gaussian elimination with partial pivoting
-        for c in 0..n {
-            let piv = (c..n).fold(c, |p, r| if a[r][c].abs() > a[p][c].abs() { r } else { p });
-            if !(a[piv][c].abs() > 0.0) {
-                return None;
+        });
+        let b = StripVector::from_fn(|r, _| {
+            if active[r] {
+                PI * e_star * st.pen[r]
+            } else {
+                0.0
             }
-            a.swap(c, piv);
-            b.swap(c, piv);
-            for r in c + 1..n {
-                let f = a[r][c] / a[c][c];
-                for k in c..n {
-                    a[r][k] -= f * a[c][k];
-                }
-                b[r] -= f * b[c];
-            }
-        }
-        let mut x = [0.0f64; ZONE_STRIPS];
-        for c in (0..n).rev() {
-            let mut v = b[c];
-            for k in c + 1..n {
-                v -= a[c][k] * x[k];
-            }
-            x[c] = v / a[c][c];
-        }
-        if !x[..n].iter().all(|v| v.is_finite()) {
+        });
+        let x = a.lu().solve(&b)?;
+        if !x.iter().all(|v| v.is_finite()) {
             return None;
         }
         let mut unloaded = false;
-        for (r, &i) in idx[..n].iter().enumerate() {
-            if x[r] < 0.0 {
+        for i in 0..ZONE_STRIPS {
+            if !active[i] {
+                continue;
+            }
+            if x[i] < 0.0 {
                 active[i] = false;
                 q[i] = 0.0;
                 unloaded = true;
             } else {
-                q[i] = x[r];
+                q[i] = x[i];
             }
         }
         if !unloaded {
@@ -1471,43 +1459,55 @@ impl WheelRailGeometry {
                     0.0
                 };
             }
-            // each minimum's own p0 / L0 from the elastic approach at it (the strips of the
-            // basins it is linked with), blended over the linked basins by prominence
-            let mut own = [0.0; MAX_CANDIDATES];
-            for k in 0..m {
-                let mut i_k = 0.0;
-                for i in (0..ZONE_STRIPS).filter(|&i| st.f[i] > 0.0) {
-                    let w = phi[k][st.basin[i] as usize];
-                    if w > 0.0 {
-                        let (lo, hi) = (st.y[i] - 0.5 * st.h[i], st.y[i] + 0.5 * st.h[i]);
-                        i_k += w * kik_piotrowski::strip_integral(st.l[i], lo - y0[k], hi - y0[k]);
+            // with strip collocation every strip has its own amplitude; else (and should the
+            // collocation fail) each minimum's own p0 / L0 from the elastic approach at it (the
+            // strips of the basins it is linked with), blended over the linked basins by
+            // prominence
+            let collocated = if self.strip_collocation {
+                // a minimum with no loaded strip among the basins it is linked with has no
+                // weight (as its zero displacement integral below)
+                for (k, wk) in weight.iter_mut().enumerate().take(m) {
+                    let linked = (0..ZONE_STRIPS)
+                        .any(|i| st.f[i] > 0.0 && phi[k][st.basin[i] as usize] > 0.0);
+                    if !linked {
+                        *wk = 0.0;
                     }
                 }
-                if i_k > 0.0 {
-                    own[k] = PI * e_star * delta[k] / i_k;
-                } else {
-                    weight[k] = 0.0;
-                }
-            }
-            let mut amp = [0.0; MAX_CANDIDATES];
-            for (j, a) in amp.iter_mut().take(m).enumerate() {
-                let (mut num, mut den) = (0.0, 0.0);
-                for k in 0..m {
-                    let w = weight[k] * phi[j][k];
-                    num += w * own[k];
-                    den += w;
-                }
-                if den > 0.0 {
-                    *a = num / den;
-                }
-            }
-            // with strip collocation every strip has its own amplitude (the basins' blend is
-            // the fallback should the collocation fail)
-            let collocated = if self.strip_collocation {
                 collocated_amplitudes(&st, &phi, e_star)
             } else {
                 None
             };
+            let mut amp = [0.0; MAX_CANDIDATES];
+            if collocated.is_none() {
+                let mut own = [0.0; MAX_CANDIDATES];
+                for k in 0..m {
+                    let mut i_k = 0.0;
+                    for i in (0..ZONE_STRIPS).filter(|&i| st.f[i] > 0.0) {
+                        let w = phi[k][st.basin[i] as usize];
+                        if w > 0.0 {
+                            let (lo, hi) = (st.y[i] - 0.5 * st.h[i], st.y[i] + 0.5 * st.h[i]);
+                            i_k +=
+                                w * kik_piotrowski::strip_integral(st.l[i], lo - y0[k], hi - y0[k]);
+                        }
+                    }
+                    if i_k > 0.0 {
+                        own[k] = PI * e_star * delta[k] / i_k;
+                    } else {
+                        weight[k] = 0.0;
+                    }
+                }
+                for (j, a) in amp.iter_mut().take(m).enumerate() {
+                    let (mut num, mut den) = (0.0, 0.0);
+                    for k in 0..m {
+                        let w = weight[k] * phi[j][k];
+                        num += w * own[k];
+                        den += w;
+                    }
+                    if den > 0.0 {
+                        *a = num / den;
+                    }
+                }
+            }
             let amp_of = |i: usize| match &collocated {
                 Some(q) => q[i],
                 None => amp[st.basin[i] as usize],

@@ -109,7 +109,7 @@ fn kernel_singular(l: f64, y: f64) -> f64 {
 }
 
 /// `int_0^w strip_kernel(L, Y) dY` for the strip next to the singular point.
-fn kernel_integral_from_zero(l: f64, w: f64) -> f64 {
+pub fn kernel_integral_from_zero(l: f64, w: f64) -> f64 {
     if w <= 0.0 {
         return 0.0;
     }
