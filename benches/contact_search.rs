@@ -4,8 +4,9 @@
 //! `std::time::Instant` over many calls on the default S1002 / UIC60 pair, for a tread-only case,
 //! a two-point (tread + flange root) case and a yawed, rolled wheelset on a displaced rail, and prints
 //! the time per call per wheel (the thread's CPU time of the fastest of 10 batches, and the
-//! mean wall time), with the lobe search (`contact.normal_law` 0 and 1) and the
-//! Kik-Piotrowski zones (2), the ratio of the two measured in the same run. Run with
+//! mean wall time), with the lobe search (`contact.normal_law` 0 and 1), the
+//! Kik-Piotrowski zones (2) and the zones with strip collocation (3), the ratios measured in
+//! the same run. Run with
 //! `cargo bench --bench contact_search`.
 
 use locotrackwear::contact::geometry::WheelRailGeometry;
@@ -13,7 +14,7 @@ use locotrackwear::contact::profile::{RailProfile, WheelProfile};
 use locotrackwear::contact::{ContactSet, RailPose, WheelsetPose};
 use locotrackwear::frame::Side;
 use locotrackwear::params::{
-    ContactParams, TrackParams, NORMAL_LAW_KIK_PIOTROWSKI, NORMAL_LAW_ZHAI,
+    ContactParams, TrackParams, NORMAL_LAW_KIK_PIOTROWSKI, NORMAL_LAW_ZHAI, NORMAL_LAW_ZONE_STRIPS,
 };
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -103,6 +104,17 @@ fn main() {
         0.625,
     )
     .expect("geometry");
+    let strips = WheelRailGeometry::new(
+        g.rail().clone(),
+        &w,
+        &ContactParams {
+            normal_law: NORMAL_LAW_ZONE_STRIPS,
+            ..ContactParams::default()
+        },
+        &TrackParams::default(),
+        0.625,
+    )
+    .expect("geometry");
     let env = |name: &str| {
         std::env::var(name)
             .ok()
@@ -111,11 +123,13 @@ fn main() {
     let (calls, only) = (env("CONTACT_SEARCH_CALLS"), env("CONTACT_SEARCH_CASE"));
     let mut out = ContactSet::default();
     let mut zhai_ns = [0.0; 3];
-    for (case, (name, ws, rp)) in cases.iter().chain(cases.iter()).enumerate() {
-        let (g, law) = if case < 3 {
-            (&g, ", lobe search")
-        } else {
-            (&kp, ", Kik-Piotrowski zones")
+    let mut kp_ns = [0.0; 3];
+    let all = cases.iter().chain(cases.iter()).chain(cases.iter());
+    for (case, (name, ws, rp)) in all.enumerate() {
+        let (g, law) = match case / 3 {
+            0 => (&g, ", lobe search"),
+            1 => (&kp, ", Kik-Piotrowski zones"),
+            _ => (&strips, ", zones with strip collocation"),
         };
         let (ws, rp) = (*ws, *rp);
         // 10 batches of 20 000 calls: the fastest batch by the thread's CPU time (robust
@@ -145,11 +159,16 @@ fn main() {
         let wall = t0.elapsed().as_secs_f64() / (batches * n) as f64 * 1e9;
         let ns = best / n as f64 * 1e9;
         let n = batches * n;
-        let ratio = if case < 3 {
-            zhai_ns[case] = ns;
-            String::new()
-        } else {
-            format!(", {:.2}x the lobe search", ns / zhai_ns[case - 3])
+        let ratio = match case / 3 {
+            0 => {
+                zhai_ns[case] = ns;
+                String::new()
+            }
+            1 => {
+                kp_ns[case - 3] = ns;
+                format!(", {:.2}x the lobe search", ns / zhai_ns[case - 3])
+            }
+            _ => format!(", {:.2}x the zones", ns / kp_ns[case - 6]),
         };
         println!(
             "contact search [{name}{law}]: {ns:.0} ns per call per wheel (CPU, best batch; wall \
