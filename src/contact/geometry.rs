@@ -537,8 +537,7 @@ fn collocated_amplitudes(
             let link = phi[st.basin[r] as usize][st.basin[c] as usize];
             if r == c {
                 // the strip at its own centre: the two halves of the singular strip are equal
-                kmat[r][c] =
-                    2.0 * kik_piotrowski::kernel_integral_from_zero(st.l[c], 0.5 * st.h[c]);
+                kmat[r][c] = 2.0 * kik_piotrowski::self_integral(st.l[c], 0.5 * st.h[c]);
             } else if link > 0.0 {
                 let (lo, hi) = (st.y[c] - 0.5 * st.h[c], st.y[c] + 0.5 * st.h[c]);
                 kmat[r][c] =

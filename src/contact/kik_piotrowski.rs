@@ -108,11 +108,45 @@ fn kernel_singular(l: f64, y: f64) -> f64 {
     2.0 * l * ((4.0 * l / y.abs()).ln() - 1.0)
 }
 
-/// `int_0^w strip_kernel(L, Y) dY` for the strip next to the singular point.
+/// `int_0^w strip_kernel(L, Y) dY` for the strip next to the singular point: the singular
+/// part exactly and the remainder by 8-point Gauss-Legendre up to `Y = L` (within 2e-7 of a
+/// fine reference quadrature at `w = L`, 1e-12 at `w = L / 100`), and beyond `L`, where the
+/// kernel is smooth and falls like `1 / Y`, 4-point Gauss-Legendre on panels of unit width in
+/// `ln Y` (without them the remainder's rule was 2.4e-3 off at `w = 100 L`).
 pub fn kernel_integral_from_zero(l: f64, w: f64) -> f64 {
-    if w <= 0.0 {
+    // no strip, or a strip without pressure (L = 0)
+    if w <= 0.0 || l <= 0.0 {
         return 0.0;
     }
+    if w > l {
+        return near_integral_from_zero(l, l) + far_integral(l, l, w);
+    }
+    near_integral_from_zero(l, w)
+}
+
+/// `int_a^b strip_kernel(L, Y) dY` for `0 < a < b` by 4-point Gauss-Legendre on panels of at
+/// most unit width in `z = ln Y` (the integrand `Y K(L, Y)` is smooth in `z`).
+fn far_integral(l: f64, a: f64, b: f64) -> f64 {
+    const X: [f64; 2] = [0.339_981_043_584_856_3, 0.861_136_311_594_052_6];
+    const W: [f64; 2] = [0.652_145_154_862_546_1, 0.347_854_845_137_453_9];
+    let (za, zb) = (a.ln(), b.ln());
+    let panels = (zb - za).ceil().max(1.0) as usize;
+    let dz = (zb - za) / panels as f64;
+    let mut sum = 0.0;
+    for p in 0..panels {
+        let mid = za + (p as f64 + 0.5) * dz;
+        for (xi, wi) in X.iter().zip(W) {
+            for sg in [-1.0, 1.0] {
+                let y = (mid + sg * 0.5 * dz * xi).exp();
+                sum += wi * y * strip_kernel(l, y);
+            }
+        }
+    }
+    0.5 * dz * sum
+}
+
+/// [`kernel_integral_from_zero`] for `w <= L`.
+fn near_integral_from_zero(l: f64, w: f64) -> f64 {
     // exact integral of the singular part: 2 L w ln(4 L / w)
     let singular = 2.0 * l * w * (4.0 * l / w).ln();
     // 8-point Gauss-Legendre on the (bounded, smooth up to Y ln Y terms) remainder
@@ -136,6 +170,51 @@ pub fn kernel_integral_from_zero(l: f64, w: f64) -> f64 {
         }
     }
     singular + 0.5 * w * rem
+}
+
+/// Nodes of [`self_integral`]'s table: `s = ln(w / L)` from [`SELF_S_MIN`] in steps of
+/// [`SELF_DS`].
+const SELF_NODES: usize = 401;
+const SELF_S_MIN: f64 = -10.0;
+const SELF_DS: f64 = 0.05;
+
+/// `Phi(t) = int_0^t strip_kernel(1, u) du` and `dPhi / d(ln t) = t strip_kernel(1, t)` at the
+/// nodes `t = exp(s)` (built once, on the first call; fixed size, no heap).
+fn self_table() -> &'static [[f64; 2]; SELF_NODES] {
+    static TABLE: std::sync::OnceLock<[[f64; 2]; SELF_NODES]> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        let mut t = [[0.0; 2]; SELF_NODES];
+        for (k, row) in t.iter_mut().enumerate() {
+            let u = (SELF_S_MIN + k as f64 * SELF_DS).exp();
+            *row = [kernel_integral_from_zero(1.0, u), u * strip_kernel(1.0, u)];
+        }
+        t
+    })
+}
+
+/// [`kernel_integral_from_zero`] by its homogeneity, `int_0^w K(L, Y) dY = L^2 Phi(w / L)`
+/// (the kernel is of degree 1 in `(L, Y)`), with `Phi` interpolated by cubic Hermite
+/// polynomials in `ln(w / L)` on a table of its values and slopes (within 2e-8 of the
+/// quadrature, the tests; one logarithm instead of seventeen to thirty). Outside the table
+/// (`w / L` below 4.5e-5 or above 2.2e4) the quadrature itself.
+pub fn self_integral(l: f64, w: f64) -> f64 {
+    if !(w > 0.0 && l > 0.0) {
+        return kernel_integral_from_zero(l, w);
+    }
+    let x = ((w / l).ln() - SELF_S_MIN) / SELF_DS;
+    if !(x >= 0.0 && x < (SELF_NODES - 1) as f64) {
+        return kernel_integral_from_zero(l, w);
+    }
+    let k = x as usize;
+    let u = x - k as f64;
+    let tab = self_table();
+    let ([p0, d0], [p1, d1]) = (tab[k], tab[k + 1]);
+    let (u2, u3) = (u * u, u * u * u);
+    let phi = (2.0 * u3 - 3.0 * u2 + 1.0) * p0
+        + (u3 - 2.0 * u2 + u) * SELF_DS * d0
+        + (-2.0 * u3 + 3.0 * u2) * p1
+        + (u3 - u2) * SELF_DS * d1;
+    l * l * phi
 }
 
 /// `int_lo^hi strip_kernel(L, Y) dY`: one strip `[lo, hi]` of half-length `L`, the coordinates
@@ -225,6 +304,29 @@ mod tests {
             curv_long: a,
         };
         solve(&g, delta, e_star(), eps)
+    }
+
+    #[test]
+    fn self_integral_table_matches_the_quadrature() {
+        // log-spaced ratios w / L across the table, off the nodes, and two half-lengths
+        let mut worst = 0.0f64;
+        for i in 0..4000 {
+            let t = (-9.9 + i as f64 * 0.00495 + 0.0011).exp();
+            for l in [1e-3, 7e-3] {
+                let exact = kernel_integral_from_zero(l, t * l);
+                let fast = self_integral(l, t * l);
+                worst = worst.max((fast / exact - 1.0).abs());
+            }
+        }
+        println!("self_integral: largest relative difference {worst:.2e}");
+        assert!(worst < 2e-8, "{worst}");
+        // outside the table, and degenerate strips: the quadrature
+        assert_eq!(
+            self_integral(1e-3, 1e-9),
+            kernel_integral_from_zero(1e-3, 1e-9)
+        );
+        assert_eq!(self_integral(0.0, 1e-3), 0.0);
+        assert_eq!(self_integral(1e-3, 0.0), 0.0);
     }
 
     #[test]
@@ -339,5 +441,41 @@ mod tests {
             solve(&g, 1e-4, e_star(), EPSILON),
             SemiHertzPatch::default()
         );
+    }
+}
+#[cfg(test)]
+mod kernel_integral_tests {
+    use super::*;
+
+    /// `int_0^w strip_kernel(L, Y) dY` by the substitution `Y = w v^2` (which removes the
+    /// logarithmic singularity's steep derivative) and composite Simpson on 200 000 panels.
+    fn reference(l: f64, w: f64) -> f64 {
+        let n = 200_000;
+        let mut sum = 0.0;
+        for i in 1..=n {
+            let v = i as f64 / n as f64;
+            let f = strip_kernel(l, w * v * v) * 2.0 * w * v;
+            let c = if i == n {
+                1.0
+            } else if i % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            sum += c * f;
+        }
+        sum / (3.0 * n as f64)
+    }
+
+    #[test]
+    fn the_singular_strip_integral_holds_for_wide_strips() {
+        for t in [1e-3, 0.1, 0.3, 1.0, 3.0, 10.0, 100.0, 1e3, 1e4] {
+            let (l, w) = (2e-3, 2e-3 * t);
+            let r = reference(l, w);
+            let k = kernel_integral_from_zero(l, w);
+            let err = k / r - 1.0;
+            println!("w / L = {t:e}: relative error {err:.2e}");
+            assert!(err.abs() < 5e-7, "w / L = {t}: {err}");
+        }
     }
 }
