@@ -55,7 +55,6 @@ fn lobe_geometry() -> (WheelRailGeometry, WheelProfile) {
     geometry_with_law(NORMAL_LAW_ZHAI)
 }
 
-
 fn read_cols(path: &PathBuf) -> Vec<Vec<f64>> {
     let t = std::fs::read_to_string(path).unwrap();
     t.lines()

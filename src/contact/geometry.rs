@@ -531,39 +531,35 @@ fn collocated_amplitudes(
     for (i, a) in active.iter_mut().enumerate() {
         *a = st.f[i] > 0.0 && st.h[i] > 0.0;
     }
-    let mut kmat = [[0.0f64; ZONE_STRIPS]; ZONE_STRIPS];
-    for r in (0..ZONE_STRIPS).filter(|&r| active[r]) {
-        for c in (0..ZONE_STRIPS).filter(|&c| active[c]) {
-            let link = phi[st.basin[r] as usize][st.basin[c] as usize];
-            if r == c {
-                // the strip at its own centre: the two halves of the singular strip are equal
-                kmat[r][c] = 2.0 * kik_piotrowski::self_integral(st.l[c], 0.5 * st.h[c]);
-            } else if link > 0.0 {
-                let (lo, hi) = (st.y[c] - 0.5 * st.h[c], st.y[c] + 0.5 * st.h[c]);
-                kmat[r][c] =
-                    link * kik_piotrowski::strip_integral(st.l[c], lo - st.y[r], hi - st.y[r]);
+    // the loaded strips' equations; an unloaded strip's row and column are the identity
+    let mut a = StripMatrix::identity();
+    let mut b = StripVector::zeros();
+    for r in 0..ZONE_STRIPS {
+        if !active[r] {
+            continue;
+        }
+        b[r] = PI * e_star * st.pen[r];
+        let basin_r = st.basin[r] as usize;
+        for c in 0..ZONE_STRIPS {
+            if !active[c] {
+                continue;
             }
+            a[(r, c)] = if r == c {
+                // the strip at its own centre: the two halves of the singular strip are equal
+                2.0 * kik_piotrowski::self_integral(st.l[c], 0.5 * st.h[c])
+            } else {
+                let link = phi[basin_r][st.basin[c] as usize];
+                if link > 0.0 {
+                    let (lo, hi) = (st.y[c] - 0.5 * st.h[c], st.y[c] + 0.5 * st.h[c]);
+                    link * kik_piotrowski::strip_integral(st.l[c], lo - st.y[r], hi - st.y[r])
+                } else {
+                    0.0
+                }
+            };
         }
     }
     let mut q = [0.0; ZONE_STRIPS];
     for _ in 0..ZONE_STRIPS {
-        // the loaded strips' equations; an unloaded strip's row and column are the identity
-        let a = StripMatrix::from_fn(|r, c| {
-            if active[r] && active[c] {
-                kmat[r][c]
-            } else if r == c {
-                1.0
-            } else {
-                0.0
-            }
-        });
-        let b = StripVector::from_fn(|r, _| {
-            if active[r] {
-                PI * e_star * st.pen[r]
-            } else {
-                0.0
-            }
-        });
         let x = a.lu().solve(&b)?;
         if !x.iter().all(|v| v.is_finite()) {
             return None;
@@ -577,6 +573,10 @@ fn collocated_amplitudes(
                 active[i] = false;
                 q[i] = 0.0;
                 unloaded = true;
+                a.row_mut(i).fill(0.0);
+                a.column_mut(i).fill(0.0);
+                a[(i, i)] = 1.0;
+                b[i] = 0.0;
             } else {
                 q[i] = x[i];
             }
