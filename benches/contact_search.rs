@@ -93,28 +93,22 @@ fn main() {
             rail_displaced,
         ),
     ];
-    let kp = WheelRailGeometry::new(
-        g.rail().clone(),
-        &w,
-        &ContactParams {
-            normal_law: NORMAL_LAW_KIK_PIOTROWSKI,
-            ..ContactParams::default()
-        },
-        &TrackParams::default(),
-        0.625,
-    )
-    .expect("geometry");
-    let strips = WheelRailGeometry::new(
-        g.rail().clone(),
-        &w,
-        &ContactParams {
-            normal_law: NORMAL_LAW_ZONE_STRIPS,
-            ..ContactParams::default()
-        },
-        &TrackParams::default(),
-        0.625,
-    )
-    .expect("geometry");
+    // the same pair with another normal-force law
+    let with_law = |normal_law: i32| {
+        WheelRailGeometry::new(
+            g.rail().clone(),
+            &w,
+            &ContactParams {
+                normal_law,
+                ..ContactParams::default()
+            },
+            &TrackParams::default(),
+            0.625,
+        )
+        .expect("geometry")
+    };
+    let kp = with_law(NORMAL_LAW_KIK_PIOTROWSKI);
+    let strips = with_law(NORMAL_LAW_ZONE_STRIPS);
     let env = |name: &str| {
         std::env::var(name)
             .ok()
