@@ -117,6 +117,17 @@
 //! gives the same load-weighted mean `L^2` (`0.8 a^2` on a Hertz ellipse). Separate zones
 //! do not interact elastically.
 //!
+//! # Strip collocation (`contact.normal_law = 3`)
+//! The zones above, with every loaded strip's amplitude `q_i` (pressure `q_i sqrt(L_i^2 -
+//! x^2)`) from the elastic approach at its own centre instead of one amplitude per basin from
+//! its deepest points: `sum_c phi_rc K_rc q_c = pi E* pen_r` ([`collocated_amplitudes`]),
+//! with strips that would pull unloaded (active set) and left out of the area. The patch
+//! (floors, strips, `L`), the hand-over between basins and the contacts are those above;
+//! the pressure lobes of the validation output are split at the line-load minimum between
+//! two basins' peaks (CONTACT's rule). Against CONTACT the second pressure lobes of
+//! conformal zones come within 21 % in 7 of 9 poses (the zones: 1 of 9), at 2.3 times the
+//! search's instructions (`docs/validation/contact.md`).
+//!
 //! Per contact:
 //! - `penetration = -g` (its share, above, for lobes of one zone), `gamma` the contact angle
 //!   in the rail frame;
@@ -168,8 +179,8 @@ pub struct WheelRailGeometry {
     /// Axle height above the track z = 0 for `WheelsetPose::z = 0` (m).
     z_ref: f64,
     scan_step: f64,
-    /// `E* = E / (2 (1 - nu^2))` when each lobe gets its Kik-Piotrowski patch
-    /// (`contact.normal_law = 2`), else `None`.
+    /// `E* = E / (2 (1 - nu^2))` with the Kik-Piotrowski zones (`contact.normal_law` 2 and
+    /// 3), else `None`.
     #[serde(default)]
     semi_hertz: Option<f64>,
     /// Each strip of a zone gets its own pressure amplitude by collocation of the elastic

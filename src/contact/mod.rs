@@ -77,7 +77,7 @@ pub struct ContactPoint {
     pub curv_wheel_long: f64,
     pub curv_wheel_lat: f64,
     pub curv_rail_lat: f64,
-    /// The Kik-Piotrowski patch at `penetration` (`contact.normal_law = 2` only; zeros
+    /// The Kik-Piotrowski patch at `penetration` (`contact.normal_law` 2 and 3 only; zeros
     /// otherwise): see [`kik_piotrowski`].
     pub semi_hertz: kik_piotrowski::SemiHertzPatch,
 }
