@@ -120,7 +120,7 @@
 //! # Strip collocation (`contact.normal_law = 3`)
 //! The zones above, with every loaded strip's amplitude `q_i` (pressure `q_i sqrt(L_i^2 -
 //! x^2)`) from the elastic approach at its own centre instead of one amplitude per basin from
-//! its deepest points: `sum_c phi_rc K_rc q_c = pi E* pen_r` ([`collocated_amplitudes`]),
+//! its deepest points: `sum_c phi_rc K_rc q_c = pi E* pen_r` (`collocated_amplitudes`),
 //! with strips that would pull unloaded (active set) and left out of the area. The patch
 //! (floors, strips, `L`), the hand-over between basins and the contacts are those above;
 //! the pressure lobes of the validation output are split at the line-load minimum between
