@@ -125,7 +125,7 @@
 //! (floors, strips, `L`), the hand-over between basins and the contacts are those above;
 //! the pressure lobes of the validation output are split at the line-load minimum between
 //! two basins' peaks (CONTACT's rule). Against CONTACT the second pressure lobes of
-//! conformal zones come within 21 % in 7 of 9 poses (the zones: 1 of 9), at 2.3 times the
+//! conformal zones come within 20 % in 7 of 9 poses (the zones: 1 of 9), at 2.3 times the
 //! search's instructions (`docs/validation/contact.md`).
 //!
 //! Per contact:
