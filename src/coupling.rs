@@ -76,10 +76,7 @@ use crate::contact::hertz;
 use crate::contact::profile::WheelProfile;
 use crate::contact::{ContactPoint, ContactSet, RailPose, WheelsetPose, MAX_CONTACTS};
 use crate::frame::Side;
-use crate::params::{
-    is_large_step, Params, COUPLING_IMPLICIT, NORMAL_LAW_HERTZ, NORMAL_LAW_KIK_PIOTROWSKI,
-    NORMAL_LAW_ZONE_STRIPS,
-};
+use crate::params::{is_large_step, Params, COUPLING_IMPLICIT, NORMAL_LAW_HERTZ};
 use crate::track::irregularity::{Irregularity, IrregularitySample};
 use crate::track::rigid::Track;
 use crate::track::{PointCompliance, RailKinematics, WheelRailLoad};
@@ -241,21 +238,18 @@ fn response(comp: &[[[f64; 4]; 4]; 3], loads: &[[f64; 3]; NWHEEL], wi: usize) ->
 /// `kik_piotrowski` the one that reproduces the semi-Hertzian patch's force at the searched
 /// depth (the approach then scales the force as `delta^1.5`).
 pub fn normal_law_g(cp: &ContactPoint, p: &Params, nominal: f64) -> f64 {
-    match p.contact.normal_law {
-        NORMAL_LAW_HERTZ => {
-            let (ca, cb) = relative_curvatures(cp);
-            return hertz::hertz_g(ca, cb, p.contact.e, p.contact.nu);
-        }
+    if p.contact.uses_zones() {
         // the constant that gives the semi-Hertzian patch's force at the searched depth
-        NORMAL_LAW_KIK_PIOTROWSKI | NORMAL_LAW_ZONE_STRIPS => {
-            let n = cp.semi_hertz.normal;
-            return if n > 0.0 {
-                cp.penetration / n.cbrt().powi(2)
-            } else {
-                0.0
-            };
-        }
-        _ => {}
+        let n = cp.semi_hertz.normal;
+        return if n > 0.0 {
+            cp.penetration / n.cbrt().powi(2)
+        } else {
+            0.0
+        };
+    }
+    if p.contact.normal_law == NORMAL_LAW_HERTZ {
+        let (ca, cb) = relative_curvatures(cp);
+        return hertz::hertz_g(ca, cb, p.contact.e, p.contact.nu);
     }
     if cp.rolling_radius > 0.0 {
         hertz::zhai_g(cp.rolling_radius, p.contact.hertz_conical)

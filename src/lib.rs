@@ -12,6 +12,7 @@ pub mod contact;
 pub mod coupling;
 pub mod fmi2;
 pub mod frame;
+pub mod hermite;
 pub mod model_description;
 pub mod params;
 pub mod ride;

@@ -653,6 +653,7 @@ impl Params {
     /// on flexible track with the zones, the implicit coupling and rail modes no denser than
     /// the defaults', else [`AUTO_STEP`].
     pub fn internal_step(&self) -> f64 {
+        // the large steps were measured with one amplitude per basin (law 2) only
         let zones = self.contact.normal_law == NORMAL_LAW_KIK_PIOTROWSKI;
         if self.solver.step != 0.0 {
             self.solver.step

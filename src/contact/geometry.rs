@@ -147,6 +147,7 @@ use super::kik_piotrowski::{self, SemiHertzPatch};
 use super::profile::{RailProfile, WheelProfile};
 use super::{ContactPoint, ContactSet, PressureLobes, RailPose, WheelsetPose, MAX_CONTACTS};
 use crate::frame::Side;
+use crate::hermite;
 use crate::params::{ContactParams, TrackParams, NORMAL_LAW_ZONE_STRIPS};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -1164,11 +1165,8 @@ impl WheelRailGeometry {
                     let clear = est - 0.15 * (d0.abs() + d1.abs()) > skip_above + 1e-12 * m;
                     if !clear {
                         for t in [0.25, 0.5, 0.75] {
-                            let (t2, t3) = (t * t, t * t * t);
-                            let v = (2.0 * t3 - 3.0 * t2 + 1.0) * g0
-                                + (t3 - 2.0 * t2 + t) * d0
-                                + (-2.0 * t3 + 3.0 * t2) * g1
-                                + (t3 - t2) * d1;
+                            let [h00, h10, h01, h11] = hermite::weights(t);
+                            let v = h00 * g0 + h10 * d0 + h01 * g1 + h11 * d1;
                             est = est.min(v);
                             if est < skip_above {
                                 break;

@@ -209,11 +209,8 @@ pub fn self_integral(l: f64, w: f64) -> f64 {
     let u = x - k as f64;
     let tab = self_table();
     let ([p0, d0], [p1, d1]) = (tab[k], tab[k + 1]);
-    let (u2, u3) = (u * u, u * u * u);
-    let phi = (2.0 * u3 - 3.0 * u2 + 1.0) * p0
-        + (u3 - 2.0 * u2 + u) * SELF_DS * d0
-        + (-2.0 * u3 + 3.0 * u2) * p1
-        + (u3 - u2) * SELF_DS * d1;
+    let [h00, h10, h01, h11] = crate::hermite::weights(u);
+    let phi = h00 * p0 + h10 * SELF_DS * d0 + h01 * p1 + h11 * SELF_DS * d1;
     l * l * phi
 }
 
@@ -442,10 +439,6 @@ mod tests {
             SemiHertzPatch::default()
         );
     }
-}
-#[cfg(test)]
-mod kernel_integral_tests {
-    use super::*;
 
     /// `int_0^w strip_kernel(L, Y) dY` by the substitution `Y = w v^2` (which removes the
     /// logarithmic singularity's steep derivative) and composite Simpson on 200 000 panels.

@@ -76,6 +76,7 @@
 //! The scale factor multiplies all channels. Disabled, or scale 0: everything is zero.
 //! Outside the table range `at` returns the value of the nearest end node and `slope_at` zero.
 
+use crate::hermite;
 use crate::params::IrregularityParams;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -395,12 +396,8 @@ impl Irregularity {
             Some(Loc::Inside(j, t)) => {
                 let a = &self.table[j];
                 let b = &self.table[j + 1];
-                let t2 = t * t;
-                let t3 = t2 * t;
-                let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
-                let h10 = (t3 - 2.0 * t2 + t) * TABLE_SPACING;
-                let h01 = -2.0 * t3 + 3.0 * t2;
-                let h11 = (t3 - t2) * TABLE_SPACING;
+                let [h00, h10, h01, h11] = hermite::weights(t);
+                let (h10, h11) = (h10 * TABLE_SPACING, h11 * TABLE_SPACING);
                 let mut v = [0.0; 4];
                 for (c, vc) in v.iter_mut().enumerate() {
                     *vc = h00 * a[c] + h10 * a[4 + c] + h01 * b[c] + h11 * b[4 + c];
@@ -449,11 +446,8 @@ impl Irregularity {
                 let a = &self.table[j];
                 let b = &self.table[j + 1];
                 let t2 = t * t;
-                let t3 = t2 * t;
-                let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
-                let h10 = (t3 - 2.0 * t2 + t) * TABLE_SPACING;
-                let h01 = -2.0 * t3 + 3.0 * t2;
-                let h11 = (t3 - t2) * TABLE_SPACING;
+                let [h00, h10, h01, h11] = hermite::weights(t);
+                let (h10, h11) = (h10 * TABLE_SPACING, h11 * TABLE_SPACING);
                 let g00 = (6.0 * t2 - 6.0 * t) / TABLE_SPACING;
                 let g10 = 3.0 * t2 - 4.0 * t + 1.0;
                 let g11 = 3.0 * t2 - 2.0 * t;
