@@ -592,7 +592,10 @@ impl WheelRail {
                     self.patch(p, side, at, &cp, normal, &cr, dt, wear, timing, &mut result);
                 }
             }
-            // this step's loads for the next step's search pose
+        }
+        if self.implicit {
+            // this step's loads (or the static state's, before the first step) for the next
+            // step's search pose and rail-velocity prediction
             self.load_prev = [[0.0; 3]; NWHEEL];
             for wi in 0..NWHEEL {
                 let wc = &self.wheels[wi];

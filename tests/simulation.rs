@@ -76,6 +76,45 @@ fn no_settling_transient_on_smooth_tangent_track() {
     }
 }
 
+/// Wheel loads (N) of the eight wheels after each of the first `ms` milliseconds.
+fn first_wheel_loads(p: Params, ms: usize) -> Vec<[f64; 8]> {
+    let mut sim = Simulation::new(p, &resources()).unwrap();
+    let mut out = Vec::new();
+    run(&mut sim, ms as f64 * 1e-3, |s| {
+        let o = s.outputs();
+        out.push(std::array::from_fn(|i| o.wheelset[i / 2].wheel[i % 2].p));
+    });
+    out
+}
+
+#[test]
+fn implicit_coupling_starts_where_the_converged_explicit_coupling_does() {
+    // On flexible track the implicit coupling predicts the rail's motion under the loads of
+    // the last step; before the first step those are the static loads. The first 5 ms at the
+    // default step (2e-4 s) against the explicit coupling at 1.25e-5 s: the wheel loads
+    // agree within 0.1 % of the static load (measured 0.06 %; 0.79 % when the first step
+    // took the last loads as zero).
+    let mut p = Params::default();
+    straight(&mut p);
+    p.irregularity.enabled = false;
+    let implicit = first_wheel_loads(p.clone(), 5);
+    let mut e = p;
+    e.solver.coupling = locotrackwear::params::COUPLING_EXPLICIT;
+    e.solver.step = 1.25e-5;
+    let explicit = first_wheel_loads(e, 5);
+    let mut worst: f64 = 0.0;
+    for (a, b) in implicit.iter().zip(&explicit) {
+        for w in 0..8 {
+            worst = worst.max((a[w] - b[w]).abs() / b[w]);
+        }
+    }
+    println!(
+        "largest wheel-load difference in the first 5 ms: {:.4} %",
+        100.0 * worst
+    );
+    assert!(worst < 1e-3, "start-up difference {worst}");
+}
+
 #[test]
 fn tangent_track_speed_sweep_is_stable_and_indices_rise_with_speed() {
     let speeds_kmh = [80.0, 95.0, 110.0, 125.0, 135.0];
