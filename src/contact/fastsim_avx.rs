@@ -4,8 +4,9 @@
 //! Every lane performs exactly the scalar loop's IEEE operations in the same order (no fused
 //! multiply-add, no reassociation), so the result is bit for bit the scalar one on every
 //! machine; the branch `if |q|^2 > bound^2 { q *= bound / |q| }` becomes a blend that keeps `q`
-//! where the cell sticks (its unused quotient is discarded). The per-cell field is written
-//! through bounds-checked indexing.
+//! where the cell sticks (its unused quotient is discarded), and a vector whose four cells all
+//! stick skips the square root and the divisions (`q` and a zero slip, exactly what the blend
+//! gives). The per-cell field is written through bounds-checked indexing.
 
 use super::fastsim::{Lanes, PatchConsts, PatchSolution};
 use std::arch::x86_64::*;
@@ -69,15 +70,27 @@ pub(super) unsafe fn cells<const L: usize, const FIELD: bool>(
             );
             let t2 = _mm256_add_pd(_mm256_mul_pd(qx, qx), _mm256_mul_pd(qy, qy));
             let slip = _mm256_cmp_pd::<_CMP_GT_OQ>(t2, _mm256_mul_pd(bound, bound));
-            let f = _mm256_blendv_pd(one, _mm256_div_pd(bound, _mm256_sqrt_pd(t2)), slip);
-            let tx = _mm256_mul_pd(qx, f);
-            let ty = _mm256_mul_pd(qy, f);
+            // four sticking cells need no quotient (`f = 1`, `q * 1 = q` exactly)
+            let any = _mm256_movemask_pd(slip) != 0;
+            let (tx, ty) = if any {
+                let f = _mm256_blendv_pd(one, _mm256_div_pd(bound, _mm256_sqrt_pd(t2)), slip);
+                (_mm256_mul_pd(qx, f), _mm256_mul_pd(qy, f))
+            } else {
+                (qx, qy)
+            };
             if FIELD {
                 // slip w = (L / h) (p_s - q) where the cell slips, 0 where it sticks
-                let d = _mm256_div_pd(lx, h);
-                let wx = _mm256_and_pd(slip, _mm256_mul_pd(d, _mm256_sub_pd(tx, qx)));
-                let d = _mm256_div_pd(ly, h);
-                let wy = _mm256_and_pd(slip, _mm256_mul_pd(d, _mm256_sub_pd(ty, qy)));
+                let (wx, wy) = if any {
+                    let d = _mm256_div_pd(lx, h);
+                    let wx = _mm256_and_pd(slip, _mm256_mul_pd(d, _mm256_sub_pd(tx, qx)));
+                    let d = _mm256_div_pd(ly, h);
+                    (
+                        wx,
+                        _mm256_and_pd(slip, _mm256_mul_pd(d, _mm256_sub_pd(ty, qy))),
+                    )
+                } else {
+                    (zero, zero)
+                };
                 let [bx, by, bpx, bpy] = &mut buf;
                 _mm256_storeu_pd(bx.as_mut_ptr(), wx);
                 _mm256_storeu_pd(by.as_mut_ptr(), wy);
