@@ -66,6 +66,14 @@ pub const USAGE: &str = "usage: fmu_build contact [--wheel NAME|FILE] [--rail NA
 [--creep CX,CY,SPIN]... [--friction MU] [--hertz-conical] [--normal-law zhai|hertz|kik-piotrowski|zone-strips] [--sweep] [--sweep-range MIN,MAX,STEP] \
 [--amplitudes-mm A,...] [--no-plots] [--out DIR]";
 
+/// `--normal-law` names of `contact.normal_law` (the number is accepted too).
+const NORMAL_LAWS: [(&str, i32); 4] = [
+    ("zhai", NORMAL_LAW_ZHAI),
+    ("hertz", NORMAL_LAW_HERTZ),
+    ("kik-piotrowski", NORMAL_LAW_KIK_PIOTROWSKI),
+    ("zone-strips", NORMAL_LAW_ZONE_STRIPS),
+];
+
 /// Largest approach tried when bracketing the load (m).
 const MAX_APPROACH: f64 = 20e-3;
 /// Relative tolerance of the load solve (iteration target) and the residual beyond which a
@@ -306,17 +314,16 @@ pub fn parse(args: &[String]) -> Result<Options, String> {
                 o.creep.push([c[0], c[1], c[2]]);
             }
             "--normal-law" => {
-                o.normal_law = match v {
-                    "zhai" | "0" => NORMAL_LAW_ZHAI,
-                    "hertz" | "1" => NORMAL_LAW_HERTZ,
-                    "kik-piotrowski" | "2" => NORMAL_LAW_KIK_PIOTROWSKI,
-                    "zone-strips" | "3" => NORMAL_LAW_ZONE_STRIPS,
-                    _ => {
-                        return Err(format!(
-                        "--normal-law: unknown {v:?} (zhai, hertz, kik-piotrowski or zone-strips)"
-                    ))
-                    }
-                };
+                o.normal_law = NORMAL_LAWS
+                    .iter()
+                    .find(|(name, law)| *name == v || law.to_string() == v)
+                    .map(|&(_, law)| law)
+                    .ok_or_else(|| {
+                        format!(
+                            "--normal-law: unknown {v:?} (zhai, hertz, kik-piotrowski or \
+                             zone-strips)"
+                        )
+                    })?;
             }
             "--friction" => {
                 o.friction = number(v, a)?;
@@ -887,12 +894,10 @@ pub fn evaluate(pair: &Pair, o: &Options) -> Result<ResultJson, String> {
         tool: "LocoTrackWear fmu_build contact",
         profiles: profiles_json(pair),
         model: ModelJson {
-            normal_law: match p.contact.normal_law {
-                NORMAL_LAW_HERTZ => "hertz",
-                NORMAL_LAW_KIK_PIOTROWSKI => "kik-piotrowski",
-                NORMAL_LAW_ZONE_STRIPS => "zone-strips",
-                _ => "zhai",
-            },
+            normal_law: NORMAL_LAWS
+                .iter()
+                .find(|(_, law)| *law == p.contact.normal_law)
+                .map_or("zhai", |&(name, _)| name),
             hertz_conical: p.contact.hertz_conical,
             e_pa: p.contact.e,
             nu: p.contact.nu,

@@ -216,6 +216,13 @@ struct ZoneStrips {
 }
 
 impl ZoneStrips {
+    /// Displacement integral of strip `c` (its semi-elliptic pressure of half-length `L_c`
+    /// per unit amplitude) at the arc coordinate `y` (`kik_piotrowski::strip_integral`).
+    fn integral_at(&self, c: usize, y: f64) -> f64 {
+        let (lo, hi) = (self.y[c] - 0.5 * self.h[c], self.y[c] + 0.5 * self.h[c]);
+        kik_piotrowski::strip_integral(self.l[c], lo - y, hi - y)
+    }
+
     /// Arc-length coordinate of the wheel point `v` inside the zone (by its chord to the
     /// nearest strip sample on its left, or to the first strip).
     fn arc_of(&self, v: &Sample) -> f64 {
@@ -562,8 +569,7 @@ fn collocated_amplitudes(
             } else {
                 let link = phi[basin_r][st.basin[c] as usize];
                 if link > 0.0 {
-                    let (lo, hi) = (st.y[c] - 0.5 * st.h[c], st.y[c] + 0.5 * st.h[c]);
-                    link * kik_piotrowski::strip_integral(st.l[c], lo - st.y[r], hi - st.y[r])
+                    link * st.integral_at(c, st.y[r])
                 } else {
                     0.0
                 }
@@ -1493,9 +1499,7 @@ impl WheelRailGeometry {
                     for i in (0..ZONE_STRIPS).filter(|&i| st.f[i] > 0.0) {
                         let w = phi[k][st.basin[i] as usize];
                         if w > 0.0 {
-                            let (lo, hi) = (st.y[i] - 0.5 * st.h[i], st.y[i] + 0.5 * st.h[i]);
-                            i_k +=
-                                w * kik_piotrowski::strip_integral(st.l[i], lo - y0[k], hi - y0[k]);
+                            i_k += w * st.integral_at(i, y0[k]);
                         }
                     }
                     if i_k > 0.0 {
