@@ -1017,3 +1017,38 @@ fn penetration_derivative_is_the_contact_normal() {
     }
     assert!(checked >= 6, "only {checked} single-lobe poses");
 }
+
+/// The Kik-Piotrowski zones have no steep blend from the centred tread to the flange root
+/// (wheelset 0..6.3 mm from the centre in 4 um steps, 50, 120 and 300 um below touching, on
+/// the centred rail, yaw 2 mrad): the resultant changes by less than 3 % per 4 um (measured
+/// 2.4, 1.4 and 0.9 %; the largest where the tread and flange-root zones merge, 5.17 mm). The
+/// flank's engagement beyond 6.4 mm is steep by geometry (the conformal zone closes within
+/// 50 um) and is left out. Two blends used to change it by up to 8.3 % per 4 um (120 um, 4.76
+/// mm): a deep basin's strips entering a shallow basin's elastic approach point with their
+/// whole depth as the deep basin faded, and a barely linked small basin's large amplitude
+/// moving the tread's (4.32 mm, 7 % over 12 um in the contact tool).
+#[test]
+fn kik_piotrowski_zones_have_no_steep_blend_from_tread_to_flange_root() {
+    let (g, w) = geometry_with_law(NORMAL_LAW_KIK_PIOTROWSKI);
+    let side = Side::Left;
+    let sg = side.sigma();
+    let rail = RailPose {
+        y: 0.0,
+        z: 0.0,
+        roll: 0.0,
+    };
+    for depth in [0.05e-3, 0.12e-3, 0.3e-3] {
+        let (worst, at) = largest_jump_at(&g, &w, side, &rail, 0.0, sg * 4e-6, 1575, depth);
+        println!(
+            "{depth} m below touching: largest change {:.2} % per 4 um at {:.3} mm",
+            worst * 100.0,
+            at * 1e3
+        );
+        assert!(
+            worst < 0.03,
+            "{:.2} % per 4 um at {:.3} mm, {depth} m below touching",
+            worst * 100.0,
+            at * 1e3
+        );
+    }
+}

@@ -100,11 +100,12 @@
 //! `A = cos(angle) / (2 R)`. A basin's depth is the larger of its minimum's and its deepest
 //! strip's (where the search saw one of two close minima). Its pressure amplitude
 //! `p0 / L0 = pi E* delta_k / I_k` follows from the elastic approach at its deepest points
-//! (the centre of its points within 5 % of `delta_k`), `I_k` the displacement integral of
-//! the strips of the basins linked with it; the link of two neighbouring basins grows from 0
-//! (col not penetrating) to 1 (col above the higher floor), and each basin's amplitude is the
-//! mean of the linked basins' own, weighted by link and prominence (the depth above the
-//! higher col over `eps D`). Every one of these blends is continuous in the pose, so the
+//! (the centre of its points within 5 % of `delta_k`, each weighted by its depth in that band
+//! up to the band's width), `I_k` the displacement integral of the strips of the basins
+//! linked with it; the link of two neighbouring basins grows from 0 (col not penetrating) to
+//! 1 (col above the higher floor), and basin `j`'s amplitude is the mean of the linked
+//! basins' own, weighted by link, prominence (the depth above the higher col over `eps D`)
+//! and depth, `min(1, delta_k / delta_j)`. Every one of these blends is continuous in the pose, so the
 //! force does not jump when two zones merge, a minimum appears or merges into a col, or two
 //! minima swap being the deepest (the checks in `tests/contact_geometry.rs`). A contact is
 //! a basin: the load of its strips, `sum (pi / 2) (p0 / L0) h L^2`, except the part
@@ -1451,14 +1452,17 @@ impl WheelRailGeometry {
                         phi[k][j] * (1.0 - weight[j])
                     };
                 }
+                // a point counts by its depth in the band, at most the band's width (a
+                // deeper basin's strips enter with its fading share, not their full excess)
+                let band = delta[k] - top;
                 let (mut num, mut den) = (0.0, 0.0);
                 for (j, z) in zone.iter().enumerate() {
-                    let w = share[j] * (-z.0.g - top).max(0.0);
+                    let w = share[j] * (-z.0.g - top).clamp(0.0, band);
                     num += w * arc[j];
                     den += w;
                 }
                 for i in 0..ZONE_STRIPS {
-                    let w = share[st.basin[i] as usize] * (st.pen[i] - top).max(0.0);
+                    let w = share[st.basin[i] as usize] * (st.pen[i] - top).clamp(0.0, band);
                     num += w * st.y[i];
                     den += w;
                 }
@@ -1511,7 +1515,9 @@ impl WheelRailGeometry {
                 for (j, a) in amp.iter_mut().take(m).enumerate() {
                     let (mut num, mut den) = (0.0, 0.0);
                     for k in 0..m {
-                        let w = weight[k] * phi[j][k];
+                        // a shallower basin counts in proportion to its depth, so a small
+                        // basin that is barely linked cannot move a deep one's amplitude
+                        let w = weight[k] * phi[j][k] * (delta[k] / delta[j]).min(1.0);
                         num += w * own[k];
                         den += w;
                     }
