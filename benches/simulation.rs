@@ -13,7 +13,9 @@
 //! cost per step grows with the number of rail modes, the window length, the normal law (the
 //! zones with strip collocation among them) and
 //! the FASTSIM grid (as ratios to the flexible track at 1e-4 s, the step at which every one of
-//! them runs), and FASTSIM's AVX cell loop against its scalar loop (bit-identical results).
+//! them runs), FASTSIM's AVX cell loop against its scalar loop (bit-identical results), and
+//! a full contact search every second step (`solver.search_interval = 2`) against the default
+//! (every step).
 //! Set `LTW_BENCH_SECONDS` to change the simulated time per case (default 1 s, after 0.2 s of
 //! running in).
 
@@ -124,6 +126,19 @@ fn main() {
         "the default step (large-step variant) against 1e-4 s: {:.2}x faster",
         def.rtf / def_1e4.rtf
     );
+    // a full contact search every second step (the steps between evaluate the gap at the last
+    // search's minima and cols only) against the default, every step
+    let mut every_second = base.clone();
+    every_second.solver.search_interval = 2;
+    let (flex_second, rigid_second) = run_flexible_and_rigid(
+        [
+            "flexible, full search every 2nd step (interval 2)",
+            "rigid track, full search every 2nd step (interval 2)",
+        ],
+        every_second,
+        seconds,
+        true,
+    );
     let mut p = base.clone();
     p.track.flexible = false;
     // the default step on rigid track: 4e-4 s, which meets every tolerance of the accuracy
@@ -138,6 +153,13 @@ fn main() {
     println!(
         "rigid track at its default 4e-4 s against 1e-4 s: {:.2}x faster",
         rigid_4.rtf / rigid.rtf
+    );
+    println!(
+        "a full search every 2nd step against the default interval ({}): flexible {:.2}x, \
+         rigid {:.2}x faster",
+        base.solver.search_interval,
+        flex_second.rtf / def.rtf,
+        rigid_second.rtf / rigid_4.rtf
     );
     let mut p = base.clone();
     p.wear.enabled = false;

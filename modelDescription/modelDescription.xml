@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{07b42860-9e72-4a33-c545-75a94e8c795d}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" author="LocoTrackWear developers" version="0.1.0" copyright="Copyright 2026 LocoTrackWear developers" license="Apache-2.0" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{5251f4ee-dcbc-df60-8e6b-8aea2e87b2b2}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" author="LocoTrackWear developers" version="0.1.0" copyright="Copyright 2026 LocoTrackWear developers" license="Apache-2.0" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LocoTrackWear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -600,7 +600,7 @@
       <Real unit="Pa" min="1000000000.0" max="1000000000000.0" start="82000000000.0"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="contact.normal_damping" valueReference="126" description="Viscous damping of the normal contact (assumed; 0 = undamped Hertz)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.normal_damping" valueReference="126" description="Viscous damping of the normal contact per wheel, shared by its contacts by load (assumed; 0 = undamped Hertz)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0.0" max="100000000.0" start="100000.0"/>
     </ScalarVariable>
     <!-- index 128 -->
@@ -5874,6 +5874,10 @@
     <!-- index 1445 -->
     <ScalarVariable name="wheelset[4].right.irregularity_z" valueReference="1444" description="Track irregularity at the contact: vertical shift of this rail (level, + up; faded in over the first metres)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 1446 -->
+    <ScalarVariable name="solver.search_interval" valueReference="1445" description="Implicit coupling: a full contact search of each wheel every N internal steps (default 1: every step; the explicit coupling always searches every step); in between, with the Kik-Piotrowski zones, the gap is evaluated only at the last full search&apos;s minima and cols (the wheels&apos; full searches staggered over the steps)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="8" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -61,17 +61,20 @@
 //!
 //! # Contact damping (named addition)
 //! Zhai's model has no damping in the normal contact; `c_n = contact.normal_damping`
-//! (default 1e5 N s/m, assumed, about 3 % of critical for the unsprung mass on the Hertz
-//! spring) removes a growing 140 Hz vertical oscillation of the leading wheelset in
-//! flange-root contact (see `docs/contact.md`). `contact.normal_damping = 0` gives the
-//! undamped model.
+//! (default 1e5 N s/m per wheel, assumed, about 3 % of critical for the unsprung mass on the
+//! Hertz spring) removes a growing 140 Hz vertical oscillation of the leading wheelset in
+//! flange-root contact (see `docs/contact.md`). A wheel's contacts share it by their share of
+//! its searched normal force, `N_k = N_H,k - c_n (N_s,k / sum N_s) v_n,k`, so a contact that
+//! appears with no load starts with no damping force (with `c_n` on every contact, a flank
+//! contact found at 150 N while approaching at 0.03 m/s pushed with 3 kN at once).
+//! `contact.normal_damping = 0` gives the undamped model.
 
 // Index loops over wheels and families read closer to the equations.
 #![allow(clippy::needless_range_loop)]
 
 use crate::contact::creepage::{creepages_and_normal_velocity, Creepage, WheelsetKinematics};
 use crate::contact::fastsim::Fastsim;
-use crate::contact::geometry::WheelRailGeometry;
+use crate::contact::geometry::{SearchMemo, WheelRailGeometry};
 use crate::contact::hertz;
 use crate::contact::profile::WheelProfile;
 use crate::contact::{ContactPoint, ContactSet, RailPose, WheelsetPose, MAX_CONTACTS};
@@ -185,6 +188,7 @@ struct Pending {
     point: [ContactPoint; RAIL_CONTACTS],
     wheelset: [usize; RAIL_CONTACTS],
     creep: [Creepage; RAIL_CONTACTS],
+    /// Normal velocity times the contact's share of the wheel's damping (m/s).
     vn: [f64; RAIL_CONTACTS],
     g: [f64; RAIL_CONTACTS],
     /// Rail load per unit normal force (f_y, f_z, m_x): of the normal force alone, and with
@@ -215,6 +219,10 @@ pub struct WheelRail {
     /// Search pose and its correction per wheel (implicit coupling; scratch).
     search_rail: [RailPose; NWHEEL],
     guess: [[f64; 3]; NWHEEL],
+    /// Where each wheel's last full contact search found its minima and cols, and the number
+    /// of dynamic evaluations so far (`solver.search_interval`).
+    search_memo: [SearchMemo; NWHEEL],
+    evaluations: u64,
 }
 
 /// Rail motion (per family) at wheel `wi` from the per-wheel rail `loads` through the
@@ -305,6 +313,13 @@ fn normal_with_damping(delta: f64, g: f64, damping: f64) -> f64 {
     }
 }
 
+/// Each contact's share of its wheel's contact damping: its share of the wheel's searched
+/// normal forces `normal` (0 for every contact when none carries load).
+fn damping_shares(normal: &[f64; MAX_CONTACTS]) -> [f64; MAX_CONTACTS] {
+    let total: f64 = normal.iter().map(|n| n.max(0.0)).sum();
+    normal.map(|n| if total > 0.0 { n.max(0.0) / total } else { 0.0 })
+}
+
 /// Rail load per unit normal force of contact `cp` on `side` (f_y, f_z, m_x).
 fn unit_normal_load(side: Side, cp: &ContactPoint) -> [f64; 3] {
     let (sd, cd) = cp.angle.sin_cos();
@@ -330,6 +345,8 @@ impl WheelRail {
             pending: [Pending::default(); 2],
             search_rail: [RailPose::default(); NWHEEL],
             guess: [[0.0; 3]; NWHEEL],
+            search_memo: [SearchMemo::default(); NWHEEL],
+            evaluations: 0,
         }
     }
 
@@ -358,15 +375,17 @@ impl WheelRail {
         &self.geometry
     }
 
-    /// Replaces the profile of wheel `wi` (a worn profile after a profile update).
     /// FASTSIM's AVX cell loop on (default) or off; the results are bit for bit the same
     /// (benchmarks and the test that shows it).
     pub fn set_fastsim_simd(&mut self, on: bool) {
         self.fastsim.set_simd(on);
     }
 
+    /// Replaces the profile of wheel `wi` (a worn profile after a profile update); its next
+    /// contact search is a full one.
     pub fn set_profile(&mut self, wi: usize, profile: WheelProfile) {
         self.profiles[wi] = profile;
+        self.search_memo[wi].invalidate();
     }
 
     /// Contact forces of every wheel at the predicted state `vs`, written into the wheel
@@ -482,13 +501,33 @@ impl WheelRail {
                     roll: rk.roll,
                 };
                 let t_search = timing.map(|_| std::time::Instant::now());
-                self.geometry.search(
-                    side,
-                    &self.profiles[wi],
-                    &pose,
-                    &rail,
-                    &mut self.contact_set,
-                );
+                // the explicit coupling (the reference) searches in full every step
+                let interval = if p.solver.coupling == COUPLING_IMPLICIT {
+                    p.solver.search_interval.max(1) as u64
+                } else {
+                    1
+                };
+                if dt.is_some() && interval > 1 {
+                    // each wheel's full search in its own step of the interval
+                    let full = (self.evaluations + wi as u64).is_multiple_of(interval);
+                    self.geometry.search_tracked(
+                        side,
+                        &self.profiles[wi],
+                        &pose,
+                        &rail,
+                        &mut self.contact_set,
+                        &mut self.search_memo[wi],
+                        full,
+                    );
+                } else {
+                    self.geometry.search(
+                        side,
+                        &self.profiles[wi],
+                        &pose,
+                        &rail,
+                        &mut self.contact_set,
+                    );
+                }
                 let wc = &mut self.wheels[wi];
                 // the last step's contacts, for kappa (implicit only)
                 let prev = if implicit {
@@ -505,10 +544,19 @@ impl WheelRail {
                     roll: 0.0,
                 };
                 wc.wear_number = 0.0;
+                // each contact's share of the wheel's contact damping (module docs)
+                let mut searched = [0.0; MAX_CONTACTS];
+                for (n, cp) in searched.iter_mut().zip(self.contact_set.as_slice()) {
+                    *n = hertz::normal_force(
+                        cp.penetration,
+                        normal_law_g(cp, p, self.g_hertz_nominal),
+                    );
+                }
+                let share = damping_shares(&searched);
                 if implicit {
                     self.search_rail[wi] = rail;
                     let pend = &mut self.pending[side.index()];
-                    for cp in self.contact_set.as_slice() {
+                    for (cp, sh) in self.contact_set.as_slice().iter().zip(share) {
                         // lateral creep force per normal force of the last step's contact
                         // nearest on the wheel profile (within 2 mm), else none
                         let kappa = prev.contacts[..prev.count]
@@ -525,7 +573,7 @@ impl WheelRail {
                         pend.point[k] = *cp;
                         pend.wheelset[k] = w;
                         pend.creep[k] = cr;
-                        pend.vn[k] = vn;
+                        pend.vn[k] = sh * vn;
                         pend.g[k] = normal_law_g(cp, p, self.g_hertz_nominal);
                         let a = unit_normal_load(side, cp);
                         let t = unit_lateral_creep_load(side, cp);
@@ -551,7 +599,7 @@ impl WheelRail {
                     // contact damping (module docs); the normal force never pulls
                     let (cr, vn): (Creepage, f64) =
                         creepages_and_normal_velocity(side, &cp, &kin, &rk);
-                    let normal = (normal_el - p.contact.normal_damping * vn).max(0.0);
+                    let normal = (normal_el - p.contact.normal_damping * share[k] * vn).max(0.0);
                     if normal <= 0.0 {
                         continue;
                     }
@@ -592,6 +640,9 @@ impl WheelRail {
                     self.patch(p, side, at, &cp, normal, &cr, dt, wear, timing, &mut result);
                 }
             }
+        }
+        if dt.is_some() {
+            self.evaluations += 1;
         }
         if self.implicit {
             // this step's loads (or the static state's, before the first step) for the next
@@ -828,4 +879,29 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
         a[2] * b[0] - a[0] * b[2],
         a[0] * b[1] - a[1] * b[0],
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A wheel's contacts share its contact damping by their searched normal forces: one
+    /// contact takes all of it (exactly 1, the damping of a single contact is `c_n v_n` as
+    /// before the shares), the shares add up to 1, and a contact that appears with no load
+    /// takes none, so its damping force grows from zero with its load.
+    #[test]
+    fn contacts_share_the_wheel_damping_by_their_load() {
+        let mut n = [0.0; MAX_CONTACTS];
+        n[0] = 1.1e5;
+        assert_eq!(damping_shares(&n)[0], 1.0);
+        for new in [0.0, 1.0, 150.0, 3e3] {
+            n[1] = new;
+            let s = damping_shares(&n);
+            assert!((s.iter().sum::<f64>() - 1.0).abs() < 1e-15);
+            assert!((s[1] - new / (1.1e5 + new)).abs() < 1e-15, "{s:?}");
+        }
+        n[1] = 0.0;
+        assert_eq!(damping_shares(&n)[1], 0.0);
+        assert_eq!(damping_shares(&[0.0; MAX_CONTACTS]), [0.0; MAX_CONTACTS]);
+    }
 }

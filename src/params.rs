@@ -543,6 +543,15 @@ pub struct SolverParams {
     /// last steps, extrapolated) or [`COUPLING_IMPLICIT`] (the normal contact is solved
     /// together with the rail's response over the step; `crate::coupling`).
     pub coupling: i32,
+    /// With the implicit coupling, a full contact search of each wheel every
+    /// `search_interval` internal steps (1: every step; the explicit coupling, the reference,
+    /// always searches in full); in between, with the Kik-Piotrowski zones, the gap is
+    /// evaluated at the last full search's minima and cols only
+    /// ([`crate::contact::geometry::WheelRailGeometry::search_tracked`]), the wheels' full
+    /// searches staggered over the steps. Range 1 to 8; default 1: with 2 the full default
+    /// case with fixed profiles on rigid track misses the leading wheel's P min by 8.5 %
+    /// (`docs/solver.md`).
+    pub search_interval: i32,
 }
 
 /// `contact.normal_law`: Zhai's empirical Hertz constant `G(R)` (the paper's law).
@@ -585,6 +594,7 @@ impl Default for SolverParams {
             psi: 0.5,
             phi: 0.5,
             coupling: COUPLING_IMPLICIT,
+            search_interval: 1,
         }
     }
 }

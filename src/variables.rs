@@ -698,7 +698,7 @@ pub fn build_table() -> Vec<VariableDef> {
     real(t, "contact.e", "Pa", 1e9, 1e12, "Young's modulus of wheel and rail steel", |p| p.contact.e, |p, v| p.contact.e = v);
     real(t, "contact.nu", "1", 0.0, 0.499, "Poisson ratio of wheel and rail steel", |p| p.contact.nu, |p, v| p.contact.nu = v);
     real(t, "contact.g_shear", "Pa", 1e9, 1e12, "Shear modulus of wheel and rail steel", |p| p.contact.g_shear, |p, v| p.contact.g_shear = v);
-    real(t, "contact.normal_damping", "N.s/m", 0.0, 1e8, "Viscous damping of the normal contact (assumed; 0 = undamped Hertz)", |p| p.contact.normal_damping, |p, v| p.contact.normal_damping = v);
+    real(t, "contact.normal_damping", "N.s/m", 0.0, 1e8, "Viscous damping of the normal contact per wheel, shared by its contacts by load (assumed; 0 = undamped Hertz)", |p| p.contact.normal_damping, |p, v| p.contact.normal_damping = v);
     boolean(t, "contact.hertz_conical", "Hertz constant: false = worn-shaped tread (3.86 R^-0.115), true = conical (4.57 R^-0.149)", |p| p.contact.hertz_conical, |p, v| p.contact.hertz_conical = v);
     integer(t, "contact.fastsim.nx", 2, 200, "FASTSIM cells along the rolling direction", |p| p.contact.fastsim_nx as i32, |p, v| p.contact.fastsim_nx = v as u32);
     integer(t, "contact.fastsim.ny", 2, 200, "FASTSIM strips across the rolling direction", |p| p.contact.fastsim_ny as i32, |p, v| p.contact.fastsim_ny = v as u32);
@@ -818,6 +818,8 @@ pub fn build_table() -> Vec<VariableDef> {
             out_d(t, &format!("{p}.irregularity_z"), "m", "mm", "Track irregularity at the contact: vertical shift of this rail (level, + up; faded in over the first metres)", |o, ix| o.wheelset[ix.ws].wheel[ix.side].irregularity_z, ix);
         }
     }
+
+    integer(t, "solver.search_interval", 1, 8, "Implicit coupling: a full contact search of each wheel every N internal steps (default 1: every step; the explicit coupling always searches every step); in between, with the Kik-Piotrowski zones, the gap is evaluated only at the last full search's minima and cols (the wheels' full searches staggered over the steps)", |p| p.solver.search_interval, |p, v| p.solver.search_interval = v);
 
     std::mem::take(t)
 }

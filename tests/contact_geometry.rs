@@ -4,7 +4,7 @@
 use locotrackwear::contact::conicity::{
     equivalent_conicity, equivalent_conicity_harmonic, rolling_radius_difference,
 };
-use locotrackwear::contact::geometry::{GapMinimum, WheelRailGeometry};
+use locotrackwear::contact::geometry::{GapMinimum, SearchMemo, WheelRailGeometry};
 use locotrackwear::contact::profile::{ProfileError, RailProfile, WheelProfile};
 use locotrackwear::contact::{ContactSet, RailPose, WheelsetPose};
 use locotrackwear::frame::Side;
@@ -1050,5 +1050,70 @@ fn kik_piotrowski_zones_have_no_steep_blend_from_tread_to_flange_root() {
             worst * 100.0,
             at * 1e3
         );
+    }
+}
+
+/// The search between full searches (`solver.search_interval`): at the pose of the full
+/// search it gives the full search's contacts bit for bit (the same gap at the same points),
+/// and at poses moved from it (10 um and 20 um laterally, 5 um down, 0.1 mrad of yaw; a
+/// wheelset moving laterally at 0.05 m/s moves 10 um in a 2e-4 s step) its normal force
+/// stays within 0.5 % of a full search's there (measured at most 0.19 %: 4.8 mm, 20 um), from the
+/// centred tread (one zone, two basins) over the tread/flange-root transition (4.6-5.1 mm)
+/// to the flank (6.75 mm). Cases where a new minimum appears between searches wait for the
+/// next full search; that the coupled simulation keeps its accuracy is the accuracy table's
+/// job (`docs/solver.md`).
+#[test]
+fn search_between_full_searches_reproduces_the_full_search() {
+    let (g, w) = default_geometry();
+    let rail = RailPose::default();
+    let normal = |set: &ContactSet| {
+        set.as_slice()
+            .iter()
+            .map(|c| c.semi_hertz.normal)
+            .sum::<f64>()
+    };
+    for side in Side::BOTH {
+        let sg = side.sigma();
+        for y in [0.0, 3e-3, 4.6e-3, 4.8e-3, 5.0e-3, 5.1e-3, 6.75e-3] {
+            let ws0 = WheelsetPose {
+                y: sg * y,
+                z: 0.0,
+                roll: 0.0,
+                yaw: 1e-3,
+            };
+            let (_, dz) = g.rigid_contact(side, &w, &ws0, &rail).unwrap();
+            let ws = WheelsetPose {
+                z: dz - 0.1e-3,
+                ..ws0
+            };
+            let mut memo = SearchMemo::default();
+            let (mut full, mut tracked) = (ContactSet::default(), ContactSet::default());
+            g.search(side, &w, &ws, &rail, &mut full);
+            g.search_tracked(side, &w, &ws, &rail, &mut tracked, &mut memo, true);
+            assert_eq!(full.as_slice(), tracked.as_slice(), "full search at {y}");
+            g.search_tracked(side, &w, &ws, &rail, &mut tracked, &mut memo, false);
+            assert_eq!(full.as_slice(), tracked.as_slice(), "same pose at {y}");
+            for (dy, dz, dyaw) in [
+                (10e-6, 0.0, 0.0),
+                (20e-6, 0.0, 0.0),
+                (-20e-6, -5e-6, 0.0),
+                (0.0, 0.0, 1e-4),
+            ] {
+                let moved = WheelsetPose {
+                    y: ws.y + sg * dy,
+                    z: ws.z + dz,
+                    yaw: ws.yaw + dyaw,
+                    ..ws
+                };
+                g.search(side, &w, &moved, &rail, &mut full);
+                g.search_tracked(side, &w, &moved, &rail, &mut tracked, &mut memo, false);
+                let (nf, nt) = (normal(&full), normal(&tracked));
+                println!("{side:?} y {:.2} mm moved by ({dy}, {dz}, {dyaw}): full {nf:.1} N, tracked {nt:.1} N", y * 1e3);
+                assert!(
+                    (nt - nf).abs() < 0.005 * nf,
+                    "{side:?} y {y} moved ({dy}, {dz}, {dyaw}): {nt} against {nf}"
+                );
+            }
+        }
     }
 }

@@ -165,6 +165,35 @@ pub const SKIP_ABOVE: f64 = 0.1e-3;
 /// Most local minima examined per wheel.
 pub const MAX_CANDIDATES: usize = 16;
 
+/// Where the last full contact search of one wheel found its minima and the cols between
+/// them (wheel coordinate `s_w`, m; a NaN col: none sampled), for the searches in between
+/// ([`WheelRailGeometry::search_tracked`]). Fixed size, part of the saved state.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+pub struct SearchMemo {
+    valid: bool,
+    count: u8,
+    s_min: [f64; MAX_CANDIDATES],
+    s_col: [f64; MAX_CANDIDATES],
+}
+
+impl Default for SearchMemo {
+    fn default() -> Self {
+        Self {
+            valid: false,
+            count: 0,
+            s_min: [0.0; MAX_CANDIDATES],
+            s_col: [f64::NAN; MAX_CANDIDATES],
+        }
+    }
+}
+
+impl SearchMemo {
+    /// The next search is a full one (after a profile update).
+    pub fn invalidate(&mut self) {
+        self.valid = false;
+    }
+}
+
 /// Fixed geometry of a run (see the module doc).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct WheelRailGeometry {
@@ -336,6 +365,9 @@ struct Stream {
     p0: Option<Sample>,
     p1: Option<Sample>,
     ridge: f64,
+    /// where `ridge` was sampled, and that of the col before each recorded candidate
+    ridge_s: f64,
+    col_s: [f64; MAX_CANDIDATES],
     global: Option<Sample>,
     /// `global` is kept (the caller wants the smallest sample).
     track_global: bool,
@@ -344,6 +376,15 @@ struct Stream {
 }
 
 impl Stream {
+    /// The ridge since the last candidate rises to `p` (where `p` is higher).
+    #[inline(always)]
+    fn raise_ridge(&mut self, p: &Sample) {
+        if p.g > self.ridge {
+            self.ridge = p.g;
+            self.ridge_s = p.s;
+        }
+    }
+
     #[inline(always)]
     fn push<const BY_SLOPE: bool>(
         &mut self,
@@ -367,7 +408,7 @@ impl Stream {
                 };
                 self.record(cands, v);
             }
-            self.ridge = self.ridge.max(p1.g);
+            self.raise_ridge(&p1);
         }
         self.p0 = self.p1;
         self.p1 = Some(p2);
@@ -379,8 +420,10 @@ impl Stream {
             self.global = Some(v);
         }
         cands[self.count] = (v, self.ridge);
+        self.col_s[self.count] = self.ridge_s;
         self.count += 1;
         self.ridge = f64::NEG_INFINITY;
+        self.ridge_s = f64::NAN;
     }
 
     #[inline(always)]
@@ -402,7 +445,7 @@ impl Stream {
                 .p0
                 .is_some_and(|p0| !self.found_01 && p1.g <= p0.g && p1.g < p2.g);
             if none_between && !by_value {
-                self.ridge = self.ridge.max(p1.g);
+                self.raise_ridge(&p1);
             } else {
                 found_12 = self.candidate_by_slope(sc, cands, refine_below, &p1, &p2);
             }
@@ -433,7 +476,7 @@ impl Stream {
         let by_value = self
             .p0
             .filter(|p0| !self.found_01 && !found_12 && p1.g <= p0.g && p1.g < p2.g);
-        self.ridge = self.ridge.max(p1.g);
+        self.raise_ridge(&p1);
         let cand = match (bracket, by_value) {
             (Some((lo, hi)), _) => {
                 let low = if hi.g < lo.g { hi } else { lo };
@@ -1092,11 +1135,24 @@ impl WheelRailGeometry {
         cands: &mut [(Sample, f64); MAX_CANDIDATES],
         limits: ScanLimits,
     ) -> (usize, Option<Sample>) {
+        self.minima_with_cols(fr, wheel, cands, &mut [0.0; MAX_CANDIDATES], limits)
+    }
+
+    /// [`Self::minima`], and where each candidate's col (the ridge before it) was sampled
+    /// (`col_s`, the wheel coordinate `s_w`; NaN where no sample lies before it).
+    fn minima_with_cols(
+        &self,
+        fr: &Frame,
+        wheel: &WheelProfile,
+        cands: &mut [(Sample, f64); MAX_CANDIDATES],
+        col_s: &mut [f64; MAX_CANDIDATES],
+        limits: ScanLimits,
+    ) -> (usize, Option<Sample>) {
         // one scan per kind of minimum detection (the slope with the Kik-Piotrowski zones)
         if self.semi_hertz.is_some() {
-            self.minima_by::<true>(fr, wheel, cands, limits)
+            self.minima_by::<true>(fr, wheel, cands, col_s, limits)
         } else {
-            self.minima_by::<false>(fr, wheel, cands, limits)
+            self.minima_by::<false>(fr, wheel, cands, col_s, limits)
         }
     }
 
@@ -1107,6 +1163,7 @@ impl WheelRailGeometry {
         fr: &Frame,
         wheel: &WheelProfile,
         cands: &mut [(Sample, f64); MAX_CANDIDATES],
+        col_s: &mut [f64; MAX_CANDIDATES],
         limits: ScanLimits,
     ) -> (usize, Option<Sample>) {
         let ScanLimits {
@@ -1136,6 +1193,8 @@ impl WheelRailGeometry {
             p0: None,
             p1: None,
             ridge: f64::NEG_INFINITY,
+            ridge_s: f64::NAN,
+            col_s: [f64::NAN; MAX_CANDIDATES],
             global: None,
             track_global,
             found_01: false,
@@ -1191,6 +1250,7 @@ impl WheelRailGeometry {
             j += 1;
         }
         st.push::<BY_SLOPE>(&sc, cands, self.sample(fr, wheel, hi));
+        *col_s = st.col_s;
         (st.count, st.global)
     }
 
@@ -1283,6 +1343,68 @@ impl WheelRailGeometry {
         self.search_with(side, wheel, ws, rail, out, SKIP_ABOVE, None);
     }
 
+    /// The scan of a contact search: refine only minima whose sample could hide a
+    /// penetration (between samples h apart the gap dips below them by at most kappa (h/2)^2
+    /// / 2; relative curvature kappa up to ~100 1/m at the gauge corner: 12.5 um for h = 1 mm;
+    /// margin x4), skip midpoints whose interpolant stays above `skip_above`.
+    fn search_limits(&self, skip_above: f64) -> ScanLimits {
+        ScanLimits {
+            refine_below: 4.0 * 100.0 * 0.125 * self.scan_step * self.scan_step,
+            skip_above,
+            track_global: false,
+        }
+    }
+
+    /// [`search`](Self::search) that keeps (`full`, or with no valid `memo`) or reuses the
+    /// scan: with the Kik-Piotrowski zones a full search stores where its minima and the cols
+    /// between them were (`memo`), and a search in between evaluates the gap at those points
+    /// of the wheel at this pose instead of scanning the profile, then builds the zones from
+    /// them as usual (`solver.search_interval`). A minimum that appears in between is found
+    /// by the next full search. The other laws always search in full.
+    #[allow(clippy::too_many_arguments)]
+    pub fn search_tracked(
+        &self,
+        side: Side,
+        wheel: &WheelProfile,
+        ws: &WheelsetPose,
+        rail: &RailPose,
+        out: &mut ContactSet,
+        memo: &mut SearchMemo,
+        full: bool,
+    ) {
+        let Some(e_star) = self.semi_hertz else {
+            memo.valid = false;
+            self.search(side, wheel, ws, rail, out);
+            return;
+        };
+        out.clear();
+        let fr = self.frame(side, ws, rail);
+        let mut c = [(Sample::default(), 0.0); MAX_CANDIDATES];
+        let n = if full || !memo.valid {
+            let limits = self.search_limits(SKIP_ABOVE);
+            let (n, _) = self.minima_with_cols(&fr, wheel, &mut c, &mut memo.s_col, limits);
+            for (m, ci) in memo.s_min.iter_mut().zip(&c[..n]) {
+                *m = ci.0.s;
+            }
+            memo.count = n as u8;
+            memo.valid = true;
+            n
+        } else {
+            let n = memo.count as usize;
+            for (i, ci) in c.iter_mut().enumerate().take(n) {
+                ci.0 = self.sample(&fr, wheel, memo.s_min[i]);
+                let at = memo.s_col[i];
+                ci.1 = if at.is_nan() {
+                    f64::NEG_INFINITY
+                } else {
+                    self.sample(&fr, wheel, at).g
+                };
+            }
+            n
+        };
+        self.zone_contacts(side, &fr, wheel, &c[..n], e_star, out, None);
+    }
+
     /// [`search`](Self::search), and with the Kik-Piotrowski zones also the zones' pressure
     /// lobes (`lobes`, cleared first; none with the other laws): the normal load of each
     /// basin's strips before the hand-over between contacts, where the zone's pressure is. For
@@ -1316,16 +1438,7 @@ impl WheelRailGeometry {
         out.clear();
         let fr = self.frame(side, ws, rail);
         let mut c = [(Sample::default(), 0.0); MAX_CANDIDATES];
-        // refine only minima whose sample could hide a penetration: between samples h apart
-        // the gap dips below them by at most kappa (h/2)^2 / 2 (relative curvature kappa up to
-        // ~100 1/m at the gauge corner: 12.5 um for h = 1 mm); margin x4
-        let margin = 4.0 * 100.0 * 0.125 * self.scan_step * self.scan_step;
-        let limits = ScanLimits {
-            refine_below: margin,
-            skip_above,
-            track_global: false,
-        };
-        let (n, _) = self.minima(&fr, wheel, &mut c, limits);
+        let (n, _) = self.minima(&fr, wheel, &mut c, self.search_limits(skip_above));
         if let Some(e_star) = self.semi_hertz {
             self.zone_contacts(side, &fr, wheel, &c[..n], e_star, out, lobes);
             return;
