@@ -544,19 +544,18 @@ impl WheelRail {
                     roll: 0.0,
                 };
                 wc.wear_number = 0.0;
-                // each contact's share of the wheel's contact damping (module docs)
-                let mut searched = [0.0; MAX_CONTACTS];
-                for (n, cp) in searched.iter_mut().zip(self.contact_set.as_slice()) {
-                    *n = hertz::normal_force(
-                        cp.penetration,
-                        normal_law_g(cp, p, self.g_hertz_nominal),
-                    );
+                // each contact's normal-law constant and force at the searched depth, and its
+                // share of the wheel's contact damping (module docs)
+                let (mut g_law, mut searched) = ([0.0; MAX_CONTACTS], [0.0; MAX_CONTACTS]);
+                for (k, cp) in self.contact_set.as_slice().iter().enumerate() {
+                    g_law[k] = normal_law_g(cp, p, self.g_hertz_nominal);
+                    searched[k] = hertz::normal_force(cp.penetration, g_law[k]);
                 }
                 let share = damping_shares(&searched);
                 if implicit {
                     self.search_rail[wi] = rail;
                     let pend = &mut self.pending[side.index()];
-                    for (cp, sh) in self.contact_set.as_slice().iter().zip(share) {
+                    for (c, cp) in self.contact_set.as_slice().iter().enumerate() {
                         // lateral creep force per normal force of the last step's contact
                         // nearest on the wheel profile (within 2 mm), else none
                         let kappa = prev.contacts[..prev.count]
@@ -573,8 +572,8 @@ impl WheelRail {
                         pend.point[k] = *cp;
                         pend.wheelset[k] = w;
                         pend.creep[k] = cr;
-                        pend.vn[k] = sh * vn;
-                        pend.g[k] = normal_law_g(cp, p, self.g_hertz_nominal);
+                        pend.vn[k] = share[c] * vn;
+                        pend.g[k] = g_law[c];
                         let a = unit_normal_load(side, cp);
                         let t = unit_lateral_creep_load(side, cp);
                         pend.unit_load[k] = a;
@@ -591,8 +590,7 @@ impl WheelRail {
                 }
                 for k in 0..self.contact_set.count {
                     let cp = self.contact_set.points[k];
-                    let g = normal_law_g(&cp, p, self.g_hertz_nominal);
-                    let normal_el = hertz::normal_force(cp.penetration, g);
+                    let normal_el = searched[k];
                     if normal_el <= 0.0 {
                         continue;
                     }
