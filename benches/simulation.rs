@@ -17,7 +17,9 @@
 //! the contact search interval: the default (the model's: a full search at least every 4th
 //! step on flexible track, every step on rigid track) against a full search every step on
 //! flexible track, and every second step on rigid track (`solver.search_interval = 2`, an
-//! option).
+//! option). Under each case: the wall time of its 1 ms communication steps (median, 99th
+//! percentile, maximum: the step in which the wheels' per-revolution profile updates fall), the
+//! deadline of a real-time co-simulation.
 //! Set `LTW_BENCH_SECONDS` to change the simulated time per case (default 1 s, after 0.2 s of
 //! running in).
 
@@ -56,11 +58,17 @@ fn run_with(label: &str, p: Params, seconds: f64, simd: bool) -> Result {
     }
     sim.enable_timing(true);
     let n = (seconds / 1e-3).round() as usize;
+    // wall time of each 1 ms communication step (a real-time co-simulation's deadline)
+    let mut comm = Vec::with_capacity(n);
     let t0 = Instant::now();
     for _ in 0..n {
+        let tc = Instant::now();
         sim.do_step(1e-3).expect("step");
+        comm.push(tc.elapsed().as_secs_f64() * 1e6);
     }
     let wall = t0.elapsed().as_secs_f64();
+    comm.sort_by(f64::total_cmp);
+    let pct = |q: f64| comm[((comm.len() - 1) as f64 * q).round() as usize];
     let tm = sim.timings().expect("timing on");
     let steps = tm.steps.max(1) as f64;
     let us = |x: f64| x / steps * 1e6;
@@ -80,6 +88,15 @@ fn run_with(label: &str, p: Params, seconds: f64, simd: bool) -> Result {
     println!(
         "{label:<44} RTF {:7.2}  {:8.2} us/step  [search {:6.2} | fastsim+wear {:6.2} | coupling {:5.2} | track {:6.2} | vehicle {:5.2}] us, full searches {full:5.1} %",
         r.rtf, r.us_per_step, r.parts[0], r.parts[1], r.parts[2], r.parts[3], r.parts[4]
+    );
+    println!(
+        "{:<44} 1 ms communication steps: median {:6.0} us, p99 {:6.0} us, max {:6.0} us, {} of {} over 1 ms",
+        "",
+        pct(0.5),
+        pct(0.99),
+        comm[comm.len() - 1],
+        comm.iter().filter(|&&c| c > 1000.0).count(),
+        comm.len()
     );
     r
 }

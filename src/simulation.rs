@@ -148,7 +148,8 @@ pub struct WheelsetOutputs {
     pub angular_velocity: f64,
     pub unloading_ratio: f64,
     pub gauge_widening: f64,
-    /// Equivalent conicity of the current wheel pair (EN 15302, 3 mm amplitude).
+    /// Equivalent conicity of the current wheel pair (EN 15302, 3 mm amplitude), as of the
+    /// last [`Simulation::refresh_indicators`] (computed when it is read).
     pub equivalent_conicity: f64,
     pub wheel: [WheelOutputs; 2],
 }
@@ -200,9 +201,13 @@ pub struct Simulation {
     revolutions: [u64; NWHEEL],
     /// Time since the last wear sample (s; `wear.sample_interval`).
     wear_pending: f64,
-    /// Maintenance indicators of the current profiles (updated with each profile update).
+    /// Maintenance indicators of the current profiles (updated with each profile update; the
+    /// conicity, a sweep of rigid contacts of about 2 ms per wheelset, when it is read:
+    /// [`Self::refresh_indicators`]).
     flange: [FlangeDimensions; NWHEEL],
     conicity: [f64; 4],
+    /// The wheelsets whose profiles changed since their conicity was computed.
+    conicity_stale: [bool; 4],
     outputs: Outputs,
     #[serde(skip)]
     timing: Option<StepTimings>,
@@ -360,6 +365,7 @@ impl Simulation {
             wear_pending: 0.0,
             flange: [FlangeDimensions::default(); NWHEEL],
             conicity: [f64::NAN; 4],
+            conicity_stale: [true; 4],
             outputs,
             timing: None,
             warnings,
@@ -445,7 +451,8 @@ impl Simulation {
         self.params.wear.mileage_factor = f;
     }
 
-    /// The outputs at the current time.
+    /// The outputs at the current time; the equivalent conicity is the one last computed by
+    /// [`Self::refresh_indicators`] (the FMI layer calls it when a conicity output is read).
     pub fn outputs(&self) -> &Outputs {
         &self.outputs
     }
@@ -623,10 +630,9 @@ impl Simulation {
                     }
                 }
             }
-            // the wheelset's conicity once for both new profiles (the two wheels of an axle
-            // complete their revolutions in the same step)
+            // the wheelset's conicity is computed when it is read (`refresh_indicators`)
             if updated {
-                self.update_conicity(w);
+                self.conicity_stale[w] = true;
             }
         }
         self.check_state()
@@ -648,7 +654,23 @@ impl Simulation {
     /// Maintenance indicators of wheel `wi` and of its wheelset's pair (`wear::maintenance`).
     fn update_indicators(&mut self, wi: usize) {
         self.flange[wi] = flange_dimensions(self.wheel_rail.profile(wi));
-        self.update_conicity(wi / 2);
+        self.conicity_stale[wi / 2] = true;
+    }
+
+    /// Computes the maintenance indicators that are computed on demand (the equivalent
+    /// conicity of every wheelset whose profiles changed since it was last computed) into
+    /// [`Self::outputs`]. The FMI layer calls it when a conicity output is read; `do_step`
+    /// leaves it to the reader, so a co-simulation that does not read it does not pay for it.
+    /// The value is that of the current profiles, whenever it is computed.
+    pub fn refresh_indicators(&mut self) {
+        for w in 0..4 {
+            if self.conicity_stale[w] {
+                self.update_conicity(w);
+                self.conicity_stale[w] = false;
+            }
+            let c = self.conicity[w];
+            self.outputs.wheelset[w].equivalent_conicity = if c.is_finite() { c } else { 0.0 };
+        }
     }
 
     /// Equivalent conicity of wheelset `w` with its current profiles.

@@ -153,6 +153,13 @@ pub enum Access {
         get: fn(&Outputs, VarIndex) -> f64,
         ix: VarIndex,
     },
+    /// An output computed when it is read (the equivalent conicity: a sweep of rigid contact
+    /// positions, milliseconds), from the current state: the FMI layer calls
+    /// `Simulation::refresh_indicators` before `get`.
+    OnDemandOutput {
+        get: fn(&Outputs, VarIndex) -> f64,
+        ix: VarIndex,
+    },
     IntOutput {
         get: fn(&Outputs, VarIndex) -> i32,
         ix: VarIndex,
@@ -190,7 +197,9 @@ impl VariableDef {
             Access::RealOutput { get, ix } if self.variability == Variability::Constant => {
                 Some(fmt_real(get(&Outputs::default(), ix)))
             }
-            Access::RealOutput { .. } | Access::IntOutput { .. } => None,
+            Access::RealOutput { .. }
+            | Access::OnDemandOutput { .. }
+            | Access::IntOutput { .. } => None,
         }
     }
 
@@ -464,6 +473,34 @@ fn out(
     get: fn(&Outputs, VarIndex) -> f64,
     ix: VarIndex,
 ) {
+    out_access(t, name, unit, description, Access::RealOutput { get, ix });
+}
+
+/// [`out`] for an output computed when it is read ([`Access::OnDemandOutput`]).
+fn out_on_demand(
+    t: &mut Vec<VariableDef>,
+    name: &str,
+    unit: &'static str,
+    description: &str,
+    get: fn(&Outputs, VarIndex) -> f64,
+    ix: VarIndex,
+) {
+    out_access(
+        t,
+        name,
+        unit,
+        description,
+        Access::OnDemandOutput { get, ix },
+    );
+}
+
+fn out_access(
+    t: &mut Vec<VariableDef>,
+    name: &str,
+    unit: &'static str,
+    description: &str,
+    access: Access,
+) {
     let unit_opt = if unit.is_empty() { None } else { Some(unit) };
     push(
         t,
@@ -477,7 +514,7 @@ fn out(
             unit: unit_opt,
             display_unit: unit_opt.and_then(default_display),
             description: description.into(),
-            access: Access::RealOutput { get, ix },
+            access,
         },
     );
 }
@@ -788,10 +825,11 @@ pub fn build_table() -> Vec<VariableDef> {
     integer(t, "solver.coupling", 0, 1, "Wheel/rail coupling: 0 explicit (reference), 1 implicit normal contact with the rail compliance of the step", |p| p.solver.coupling, |p, v| p.solver.coupling = v);
     real(t, "wear.sample_interval", "s", 0.0, 1.0, "Interval between wear samples (0 = every internal step); each sample is weighted by the time since the last", |p| p.wear.sample_interval, |p, v| p.wear.sample_interval = v);
     // maintenance indicators of the current (worn) profiles, updated with each profile update
+    // (the conicity when it is read)
     for w in 0..4 {
         let n = w + 1;
         let ix = VarIndex { ws: w, ..VarIndex::default() };
-        out(t, &format!("wheelset[{n}].equivalent_conicity"), "1", "Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails", |o, ix| o.wheelset[ix.ws].equivalent_conicity, ix);
+        out_on_demand(t, &format!("wheelset[{n}].equivalent_conicity"), "1", "Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails", |o, ix| o.wheelset[ix.ws].equivalent_conicity, ix);
         for (si, s) in ["left", "right"].iter().enumerate() {
             let ix = VarIndex { ws: w, side: si, k: 0 };
             let p = format!("wheelset[{n}].{s}");

@@ -18,7 +18,9 @@ fn all_outputs(o: &Outputs) -> Vec<u64> {
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .map(|v| match v.access {
-            Access::RealOutput { get, ix } => get(o, ix).to_bits(),
+            Access::RealOutput { get, ix } | Access::OnDemandOutput { get, ix } => {
+                get(o, ix).to_bits()
+            }
             Access::IntOutput { get, ix } => get(o, ix) as u64,
             _ => panic!("output {} has no output accessor", v.name),
         })

@@ -675,3 +675,71 @@ fn two_instances_in_threads_match_sequential_runs() {
     assert_eq!(bits(&seq1), bits(&t1));
     assert_eq!(bits(&seq1), bits(&t2));
 }
+
+/// The equivalent conicity is computed when it is read (`Access::OnDemandOutput`): after the
+/// first profile updates (every wheel completes a revolution in the first 0.25 s) the value
+/// `fmi2GetReal` returns is bit for bit the conicity of the current worn profiles, as the
+/// Rust API's `refresh_indicators` computes it on an identical run, and not the value of the
+/// profiles before (the same run read before the updates).
+#[test]
+fn conicity_output_is_that_of_the_current_profiles_when_read() {
+    use locotrackwear::params::Params;
+    use locotrackwear::simulation::Simulation;
+    let i = Inst::named("conicity");
+    let f = fmu();
+    let flexible = vr("track.flexible");
+    let mileage = vr("wear.mileage_factor");
+    let con = vr("wheelset[1].equivalent_conicity");
+    unsafe {
+        assert_eq!((f.set_bool)(i.c, &flexible, 1, &FMI2_FALSE), FMI2_OK);
+        assert_eq!(i.set_real(mileage, 3000.0), FMI2_OK);
+        assert_eq!(
+            (f.setup)(i.c, FMI2_FALSE, 0.0, 0.0, FMI2_FALSE, 0.0),
+            FMI2_OK
+        );
+        assert_eq!((f.enter)(i.c), FMI2_OK);
+        assert_eq!((f.exit)(i.c), FMI2_OK, "{}", i.log.last());
+    }
+    let (s, before) = i.get_real(con);
+    assert_eq!(s, FMI2_OK);
+    for k in 0..300 {
+        assert_eq!(i.step(k as f64 * 1e-3, 1e-3), FMI2_OK, "{}", i.log.last());
+    }
+    let (s, after) = i.get_real(con);
+    assert_eq!(s, FMI2_OK);
+    let mut p = Params::default();
+    p.track.flexible = false;
+    p.wear.mileage_factor = 3000.0;
+    let res = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu_build/resources");
+    let mut sim = Simulation::new(p, &res).unwrap();
+    sim.refresh_indicators();
+    let new = sim.outputs().wheelset[0].equivalent_conicity;
+    for _ in 0..300 {
+        sim.do_step(1e-3).unwrap();
+    }
+    assert!(
+        sim.revolutions().iter().all(|&n| n >= 1),
+        "{:?}",
+        sim.revolutions()
+    );
+    let stale = sim.outputs().wheelset[0].equivalent_conicity;
+    sim.refresh_indicators();
+    let current = sim.outputs().wheelset[0].equivalent_conicity;
+    assert!(new > 0.05 && current > 0.05, "conicity {new} / {current}");
+    assert_eq!(before.to_bits(), new.to_bits(), "at the start");
+    assert_eq!(
+        after.to_bits(),
+        current.to_bits(),
+        "after the profile updates"
+    );
+    assert_ne!(
+        current.to_bits(),
+        new.to_bits(),
+        "the worn pair's conicity differs"
+    );
+    assert_eq!(
+        stale.to_bits(),
+        new.to_bits(),
+        "do_step leaves it to the reader"
+    );
+}

@@ -22,7 +22,9 @@ fn non_finite(o: &Outputs) -> Option<String> {
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .find_map(|v| match v.access {
-            Access::RealOutput { get, ix } if !get(o, ix).is_finite() => {
+            Access::RealOutput { get, ix } | Access::OnDemandOutput { get, ix }
+                if !get(o, ix).is_finite() =>
+            {
                 Some(format!("{} = {}", v.name, get(o, ix)))
             }
             _ => None,
@@ -53,6 +55,7 @@ fn huge_wear_rate_stays_finite_or_stops_with_a_named_cause() {
     for k in 0..n {
         match sim.do_step(1e-3) {
             Ok(()) => {
+                sim.refresh_indicators(); // the conicity, as a reader of the outputs gets it
                 if let Some(bad) = non_finite(sim.outputs()) {
                     panic!("step {k} (t = {:.3} s) succeeded with {bad}", sim.time());
                 }

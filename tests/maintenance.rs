@@ -166,6 +166,8 @@ fn outputs_follow_the_worn_profiles() {
     for _ in 0..2500 {
         sim.do_step(1e-3).unwrap();
     }
+    // the conicity is computed when it is read
+    sim.refresh_indicators();
     let o = sim.outputs();
     // the curve turns right (direction +1: left rail outer): leading outer wheel = 1 left
     let outer = &o.wheelset[0].wheel[0];

@@ -173,6 +173,7 @@ fn run_case(id: &str, p: Params, resources: &Path, done: &AtomicU64) -> Result<S
     let amax = |a: &[f64]| a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let sperling =
         |a: &[f64], d| sperling_index(a, STEP, d).map_or(String::new(), |w| format!("{w:.4}"));
+    sim.refresh_indicators();
     let o = sim.outputs();
     let mut area = 0.0;
     let (mut depth, mut depth_wheel) = (0.0, String::new());

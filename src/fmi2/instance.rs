@@ -268,6 +268,15 @@ impl Instance {
             Access::RealParam { get, .. } => Ok(get(&self.params)),
             Access::Torque { index } => Ok(self.torque[index]),
             Access::RealOutput { get, ix } => Ok(get(self.outputs()?, ix)),
+            Access::OnDemandOutput { get, ix } => {
+                self.outputs()?;
+                let sim = self
+                    .sim
+                    .as_mut()
+                    .ok_or("the simulation was not initialised")?;
+                sim.refresh_indicators();
+                Ok(get(sim.outputs(), ix))
+            }
             _ => Err(format!("{}: no Real accessor", v.name)),
         }
     }

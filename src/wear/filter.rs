@@ -98,8 +98,16 @@ pub fn moving_average(y: &[f64], h: f64, window: f64, out: &mut Vec<f64>) {
     };
     for k in 0..n as isize {
         let mut acc = 0.0;
-        for j in -m..=m {
-            acc += w[j.unsigned_abs()] * y[reflect(k + j)];
+        if k >= m && k + m < n as isize {
+            // interior: no reflection (the same terms in the same order)
+            let ku = k as usize;
+            for j in -m..=m {
+                acc += w[j.unsigned_abs()] * y[(ku as isize + j) as usize];
+            }
+        } else {
+            for j in -m..=m {
+                acc += w[j.unsigned_abs()] * y[reflect(k + j)];
+            }
         }
         out.push(acc / norm);
     }
@@ -145,10 +153,12 @@ pub fn smoothing_spline(
     }
     let m = n - 2;
     let h: Vec<f64> = x.windows(2).map(|p| p[1] - p[0]).collect();
+    // 1 / h once per interval (the closures below use exactly these quotients)
+    let inv_h: Vec<f64> = h.iter().map(|&hi| 1.0 / hi).collect();
     // Q column a (interior node j = a + 1): rows j-1, j, j+1.
-    let qm = |a: usize| 1.0 / h[a];
-    let qp = |a: usize| 1.0 / h[a + 1];
-    let q0 = |a: usize| -(1.0 / h[a] + 1.0 / h[a + 1]);
+    let qm = |a: usize| inv_h[a];
+    let qp = |a: usize| inv_h[a + 1];
+    let q0 = |a: usize| -(inv_h[a] + inv_h[a + 1]);
     // Banded matrix A = R + lambda Q^T W^-1 Q, rows: [diag, first super, second super].
     let mut band = vec![[0.0f64; 3]; m];
     for a in 0..m {
