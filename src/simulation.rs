@@ -12,7 +12,8 @@
 //! 3. The rail loads into the track; suspension forces and the accelerations A(n+1).
 //! 4. After the step, per wheel: rotation bookkeeping; once per revolution (strategy
 //!    `per_revolution`) the wear of that revolution is filtered, smoothed and removed from the
-//!    wheel's profile, which the contact search uses from the next step on.
+//!    wheel's profile, which the contact search uses from the next step on. The wheels start
+//!    at staggered phases ([`revolution_phase`]), so their updates fall in different steps.
 //!
 //! # Communication steps
 //! `do_step(H)` runs `n = ceil(H / h)` equal sub-steps of `H / n` (each at most `h`). When that
@@ -165,6 +166,18 @@ pub struct Outputs {
     pub wheelset: [WheelsetOutputs; 4],
     /// Wheel profile coordinates of the wear output grid (m), 1 mm spacing.
     pub wear_grid: Vec<f64>,
+}
+
+/// Start phase of wheel `wi`'s revolutions (fraction of a turn): wheelset `w` (0-3) left
+/// `w / 8`, right `(w + 4) / 8`. The wheels of the locomotive turn at nearly the same rate, so
+/// with one start phase all eight would complete their revolutions, and take their worn
+/// profiles (`wear.update_strategy = per_revolution`), in the same internal step; staggered by
+/// an eighth of a turn (the two wheels of an axle, which turn together, by half a turn) at most
+/// one profile update falls in a step while the wheelsets' phases stay apart. *(our choice:
+/// the phase of a wheel is arbitrary; `docs/benchmarks.md`, communication-step wall time.)*
+pub fn revolution_phase(wi: usize) -> f64 {
+    let (w, side) = (wi / 2, wi % 2);
+    (w + 4 * side) as f64 / 8.0
 }
 
 /// One simulation: the assembled model, its state and its outputs.
@@ -320,7 +333,10 @@ impl Simulation {
         let mut l2 = vec![0.0; nd];
         loco.initial_damper_states(&mut l2);
         let wear_range = (WEAR_GRID_START, wear_grid_point(WEAR_GRID_POINTS - 1));
-        let wear = WearModel::new(&p.wear, wear_range, NWHEEL);
+        let mut wear = WearModel::new(&p.wear, wear_range, NWHEEL);
+        for wi in 0..NWHEEL {
+            wear.set_rotation_phase(wi, revolution_phase(wi));
+        }
         if wear.output_grid().len() != WEAR_GRID_POINTS {
             return Err(SimError::Param(format!(
                 "wear output grid has {} points, the FMI interface declares {WEAR_GRID_POINTS}",

@@ -1,8 +1,8 @@
 //! The per-step loop allocates nothing: a counting global allocator around `do_step` on the
 //! default case (flexible track, contact, FASTSIM, online wear, window shifts), with the
-//! explicit and with the implicit wheel/rail coupling, between two
-//! wheel revolutions (the per-revolution profile update may allocate; it runs ~4 times per
-//! second per wheel).
+//! explicit and with the implicit wheel/rail coupling, in every communication step without a
+//! wheel revolution (the per-revolution profile update may allocate; it runs ~4 times per
+//! second per wheel, the eight wheels at staggered phases).
 
 use locotrackwear::params::{
     Params, COUPLING_EXPLICIT, COUPLING_IMPLICIT, NORMAL_LAW_HERTZ, NORMAL_LAW_KIK_PIOTROWSKI,
@@ -62,22 +62,29 @@ fn allocation_free(p: Params) {
     for _ in 0..260 {
         sim.do_step(1e-3).unwrap();
     }
-    let revs = sim.revolutions();
-    let before = ALLOCS.load(Ordering::Relaxed);
-    // 0.26 s .. 0.44 s: several window shifts (every 33 ms), no revolution (next at 0.47 s)
-    for _ in 0..180 {
+    // 0.26 s .. 0.44 s: several window shifts (every 33 ms); the wheels' staggered
+    // revolutions (one every ~30 ms, `simulation::revolution_phase`) fall in some steps, which
+    // are left out
+    let (mut checked, mut with_revolution) = (0, 0);
+    for k in 0..180 {
+        let revs = sim.revolutions();
+        let before = ALLOCS.load(Ordering::Relaxed);
         sim.do_step(1e-3).unwrap();
+        let after = ALLOCS.load(Ordering::Relaxed);
+        if sim.revolutions() != revs {
+            with_revolution += 1;
+            continue;
+        }
+        checked += 1;
+        assert_eq!(
+            after - before,
+            0,
+            "{} allocations in communication step {k} (no revolution in it)",
+            after - before
+        );
     }
-    let after = ALLOCS.load(Ordering::Relaxed);
-    assert_eq!(
-        sim.revolutions(),
-        revs,
-        "a revolution happened inside the window"
-    );
-    assert_eq!(
-        after - before,
-        0,
-        "{} allocations in 180 communication steps",
-        after - before
+    assert!(
+        checked >= 170 && with_revolution >= 4,
+        "{checked} steps checked, {with_revolution} with a revolution"
     );
 }

@@ -484,3 +484,44 @@ fn stiffer_flexible_track_converges_to_rigid_track() {
     assert!(res[1].0 < 0.5 * res[0].0, "lateral: {res:?}");
     assert!(res[1].1 < 0.5 * res[0].1, "wheel load: {res:?}");
 }
+
+/// The wheels' revolutions start at staggered phases (`simulation::revolution_phase`): on
+/// tangent track at 60 km/h each wheel turns once in 0.236 s, and the eight wheels complete
+/// their first revolution in eight different communication steps, wheel `i` (0-7) after `1 -
+/// phase(i)` of the turn of the wheel at phase 0 (within one 1 ms step), so at most one
+/// profile update falls in a step.
+#[test]
+fn wheel_revolutions_complete_at_staggered_phases() {
+    use locotrackwear::simulation::revolution_phase;
+    let mut p = Params::default();
+    straight(&mut p);
+    p.track.flexible = false;
+    p.irregularity.enabled = false;
+    let mut sim = Simulation::new(p.clone(), &resources()).unwrap();
+    let mut first = [None; 8];
+    let mut k = 0usize;
+    run(&mut sim, 0.3, |s| {
+        k += 1;
+        for (wi, f) in first.iter_mut().enumerate() {
+            if f.is_none() && s.revolutions()[wi] >= 1 {
+                *f = Some(k);
+            }
+        }
+    });
+    let turn = 2.0 * std::f64::consts::PI * p.vehicle.r0 / p.vehicle.speed; // s per revolution
+    let steps: Vec<usize> = first
+        .iter()
+        .map(|f| f.expect("every wheel turned"))
+        .collect();
+    let mut distinct = steps.clone();
+    distinct.sort();
+    distinct.dedup();
+    assert_eq!(distinct.len(), 8, "first revolutions in steps {steps:?}");
+    for (wi, &s) in steps.iter().enumerate() {
+        let expected = (1.0 - revolution_phase(wi)) * turn / 1e-3;
+        assert!(
+            (s as f64 - expected).abs() <= 1.5,
+            "wheel {wi}: first revolution in step {s}, expected about {expected:.1}"
+        );
+    }
+}

@@ -81,7 +81,8 @@
 //!
 //! # Revolutions
 //! [`WearModel::advance_rotation`] accumulates `|d_angle|` per wheel (a reversing wheel also
-//! completes revolutions) and reports each completed `2 pi`.
+//! completes revolutions) and reports each completed `2 pi`, counted from the wheel's start
+//! phase ([`WearModel::set_rotation_phase`]; 0 unless set).
 
 pub mod filter;
 pub mod maintenance;
@@ -379,6 +380,17 @@ impl WearModel {
     #[inline]
     pub fn wear_number(fx: f64, fy: f64, mz: f64, xi_x: f64, xi_y: f64, phi: f64) -> f64 {
         (fx * xi_x).abs() + (fy * xi_y).abs() + (mz * phi).abs()
+    }
+
+    /// Sets wheel `wheel`'s rotation angle to the fraction `phase` (in `[0, 1)`) of a revolution,
+    /// so that its next revolution completes after `1 - phase` turns (the start phase; values
+    /// outside `[0, 1)` and an unknown wheel are ignored).
+    pub fn set_rotation_phase(&mut self, wheel: usize, phase: f64) {
+        if let Some(ww) = self.wheels.get_mut(wheel) {
+            if (0.0..1.0).contains(&phase) {
+                ww.angle = 2.0 * PI * phase;
+            }
+        }
     }
 
     /// Advances wheel `wheel`'s rotation by `d_angle` (rad; its magnitude counts); returns true
