@@ -476,24 +476,7 @@ fn out(
     out_access(t, name, unit, description, Access::RealOutput { get, ix });
 }
 
-/// [`out`] for an output computed when it is read ([`Access::OnDemandOutput`]).
-fn out_on_demand(
-    t: &mut Vec<VariableDef>,
-    name: &str,
-    unit: &'static str,
-    description: &str,
-    get: fn(&Outputs, VarIndex) -> f64,
-    ix: VarIndex,
-) {
-    out_access(
-        t,
-        name,
-        unit,
-        description,
-        Access::OnDemandOutput { get, ix },
-    );
-}
-
+/// A continuous Real output with its accessor `access` (`RealOutput` or `OnDemandOutput`).
 fn out_access(
     t: &mut Vec<VariableDef>,
     name: &str,
@@ -829,7 +812,7 @@ pub fn build_table() -> Vec<VariableDef> {
     for w in 0..4 {
         let n = w + 1;
         let ix = VarIndex { ws: w, ..VarIndex::default() };
-        out_on_demand(t, &format!("wheelset[{n}].equivalent_conicity"), "1", "Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails", |o, ix| o.wheelset[ix.ws].equivalent_conicity, ix);
+        out_access(t, &format!("wheelset[{n}].equivalent_conicity"), "1", "Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails", Access::OnDemandOutput { get: |o, ix| o.wheelset[ix.ws].equivalent_conicity, ix });
         for (si, s) in ["left", "right"].iter().enumerate() {
             let ix = VarIndex { ws: w, side: si, k: 0 };
             let p = format!("wheelset[{n}].{s}");
