@@ -96,20 +96,37 @@ pub fn moving_average(y: &[f64], h: f64, window: f64, out: &mut Vec<f64>) {
             r as usize
         }
     };
-    for k in 0..n as isize {
+    let ni = n as isize;
+    let edge = |k: isize| {
         let mut acc = 0.0;
-        if k >= m && k + m < n as isize {
-            // interior: no reflection (the same terms in the same order)
-            let ku = k as usize;
-            for j in -m..=m {
-                acc += w[j.unsigned_abs()] * y[(ku as isize + j) as usize];
-            }
-        } else {
-            for j in -m..=m {
-                acc += w[j.unsigned_abs()] * y[reflect(k + j)];
-            }
+        for j in -m..=m {
+            acc += w[j.unsigned_abs()] * y[reflect(k + j)];
         }
-        out.push(acc / norm);
+        acc / norm
+    };
+    let mut k: isize = 0;
+    while k < ni {
+        if k >= m && k + 3 + m < ni {
+            // four interior outputs at once, without reflection: each sums the same terms in
+            // the same order as `edge`, so the results are the same; the four independent
+            // sums overlap the latency of the additions
+            let base = (k - m) as usize;
+            let win = &y[base..base + (2 * m as usize) + 4];
+            let mut acc = [0.0f64; 4];
+            for (t, jj) in (-m..=m).enumerate() {
+                let c = w[jj.unsigned_abs()];
+                for (q, a) in acc.iter_mut().enumerate() {
+                    *a += c * win[t + q];
+                }
+            }
+            for a in acc {
+                out.push(a / norm);
+            }
+            k += 4;
+        } else {
+            out.push(edge(k));
+            k += 1;
+        }
     }
 }
 
@@ -235,6 +252,44 @@ pub fn smoothing_spline(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The interior outputs, computed four at a time, are bit for bit the plain reflected sum
+    /// (the same terms in the same order), for lengths around the block size and the window.
+    #[test]
+    fn moving_average_equals_the_plain_sum_bit_for_bit() {
+        for n in [1, 2, 5, 23, 24, 25, 26, 27, 60, 1151] {
+            let y: Vec<f64> = (0..n)
+                .map(|i| ((i as f64) * 0.37).sin() * 1e-6 + 1e-7)
+                .collect();
+            for (h, window) in [(1e-4, 2e-3), (1e-4, 0.35e-3), (2e-4, 5e-3)] {
+                let w = moving_average_weights(window, h);
+                let m = w.len() as isize - 1;
+                let norm: f64 = w[0] + 2.0 * w[1..].iter().sum::<f64>();
+                let period = 2 * n as isize;
+                let reflect = |i: isize| {
+                    let r = i.rem_euclid(period);
+                    if r >= n as isize {
+                        (period - 1 - r) as usize
+                    } else {
+                        r as usize
+                    }
+                };
+                let plain: Vec<u64> = (0..n as isize)
+                    .map(|k| {
+                        let mut acc = 0.0;
+                        for j in -m..=m {
+                            acc += w[j.unsigned_abs()] * y[reflect(k + j)];
+                        }
+                        (acc / norm).to_bits()
+                    })
+                    .collect();
+                let mut out = Vec::new();
+                moving_average(&y, h, window, &mut out);
+                let got: Vec<u64> = out.iter().map(|v| v.to_bits()).collect();
+                assert_eq!(got, plain, "n {n}, h {h}, window {window}");
+            }
+        }
+    }
 
     #[test]
     fn weights_sum_to_window() {
