@@ -56,7 +56,9 @@ use crate::track::layout::{abrupt_cant_deficiency_limit, Layout};
 use crate::track::rigid::Track;
 use crate::track::RailKinematics;
 use crate::vehicle::{dof, BodyFrame, Locomotive, WheelsetLoad, NBODY, NDOF};
-use crate::wear::maintenance::{flange_dimensions, wheelset_conicity, FlangeDimensions};
+use crate::wear::maintenance::{
+    conicity_of_radii, flange_dimensions, rolling_radii, FlangeDimensions, CONICITY_POINTS,
+};
 use crate::wear::WearModel;
 use crate::zhai::{self, ZhaiParams};
 use serde::{Deserialize, Serialize};
@@ -215,12 +217,14 @@ pub struct Simulation {
     /// Time since the last wear sample (s; `wear.sample_interval`).
     wear_pending: f64,
     /// Maintenance indicators of the current profiles (updated with each profile update; the
-    /// conicity, a sweep of rigid contacts of about 2 ms per wheelset, when it is read:
+    /// conicity, a sweep of rigid contacts of about 1 ms per wheel, when it is read:
     /// [`Self::refresh_indicators`]).
     flange: [FlangeDimensions; NWHEEL],
     conicity: [f64; 4],
-    /// The wheelsets whose profiles changed since their conicity was computed.
-    conicity_stale: [bool; 4],
+    /// Each wheel's rolling radius at the conicity's lateral positions (`CONICITY_POINTS` per
+    /// wheel, wheel after wheel), and whether its profile changed since they were computed.
+    radii: Vec<f64>,
+    radii_stale: [bool; NWHEEL],
     outputs: Outputs,
     #[serde(skip)]
     timing: Option<StepTimings>,
@@ -381,7 +385,8 @@ impl Simulation {
             wear_pending: 0.0,
             flange: [FlangeDimensions::default(); NWHEEL],
             conicity: [f64::NAN; 4],
-            conicity_stale: [true; 4],
+            radii: vec![f64::NAN; NWHEEL * CONICITY_POINTS],
+            radii_stale: [true; NWHEEL],
             outputs,
             timing: None,
             warnings,
@@ -634,7 +639,6 @@ impl Simulation {
         let r0 = self.params.vehicle.r0;
         for w in 0..4 {
             let omega = speed / r0 + self.v[dof::wheelset(w) + 4];
-            let mut updated = false;
             for side in Side::BOTH {
                 let wi = wheel_index(w, side);
                 if self.wear.advance_rotation(wi, omega * h) {
@@ -642,13 +646,10 @@ impl Simulation {
                     if self.params.wear.enabled && self.params.wear.update_strategy == 1 {
                         self.update_wheel_profile(wi)?;
                         self.flange[wi] = flange_dimensions(self.wheel_rail.profile(wi));
-                        updated = true;
+                        // the conicity is computed when it is read (`refresh_indicators`)
+                        self.radii_stale[wi] = true;
                     }
                 }
-            }
-            // the wheelset's conicity is computed when it is read (`refresh_indicators`)
-            if updated {
-                self.conicity_stale[w] = true;
             }
         }
         self.check_state()
@@ -670,33 +671,36 @@ impl Simulation {
     /// Maintenance indicators of wheel `wi` and of its wheelset's pair (`wear::maintenance`).
     fn update_indicators(&mut self, wi: usize) {
         self.flange[wi] = flange_dimensions(self.wheel_rail.profile(wi));
-        self.conicity_stale[wi / 2] = true;
+        self.radii_stale[wi] = true;
     }
 
     /// Computes the maintenance indicators that are computed on demand (the equivalent
-    /// conicity of every wheelset whose profiles changed since it was last computed) into
-    /// [`Self::outputs`]. The FMI layer calls it when a conicity output is read; `do_step`
-    /// leaves it to the reader, so a co-simulation that does not read it does not pay for it.
-    /// The value is that of the current profiles, whenever it is computed.
+    /// conicity of every wheelset with a wheel whose profile changed since it was last
+    /// computed; only that wheel's rolling radii are recomputed) into [`Self::outputs`]. The
+    /// FMI layer calls it when a conicity output is read; `do_step` leaves it to the reader, so
+    /// a co-simulation that does not read it does not pay for it. The value is that of the
+    /// current profiles (`wheelset_conicity`, bit for bit), whenever it is computed.
     pub fn refresh_indicators(&mut self) {
+        let n = CONICITY_POINTS;
         for w in 0..4 {
-            if self.conicity_stale[w] {
-                self.update_conicity(w);
-                self.conicity_stale[w] = false;
+            let (l, r) = (wheel_index(w, Side::Left), wheel_index(w, Side::Right));
+            if self.radii_stale[l] || self.radii_stale[r] {
+                for (wi, side) in [(l, Side::Left), (r, Side::Right)] {
+                    if self.radii_stale[wi] {
+                        let wr = &self.wheel_rail;
+                        let out = &mut self.radii[wi * n..(wi + 1) * n];
+                        rolling_radii(wr.geometry(), side, wr.profile(wi), out);
+                        self.radii_stale[wi] = false;
+                    }
+                }
+                self.conicity[w] = conicity_of_radii(
+                    &self.radii[l * n..(l + 1) * n],
+                    &self.radii[r * n..(r + 1) * n],
+                );
             }
             let c = self.conicity[w];
             self.outputs.wheelset[w].equivalent_conicity = if c.is_finite() { c } else { 0.0 };
         }
-    }
-
-    /// Equivalent conicity of wheelset `w` with its current profiles.
-    fn update_conicity(&mut self, w: usize) {
-        let wr = &self.wheel_rail;
-        let (l, r) = (
-            wr.profile(wheel_index(w, Side::Left)),
-            wr.profile(wheel_index(w, Side::Right)),
-        );
-        self.conicity[w] = wheelset_conicity(wr.geometry(), l, r);
     }
 
     /// Instability detection: non-finite or diverging vehicle state, or non-finite track.

@@ -8,7 +8,9 @@ use locotrackwear::contact::conicity::{equivalent_conicity, rolling_radius_diffe
 use locotrackwear::contact::geometry::WheelRailGeometry;
 use locotrackwear::contact::profile::{RailProfile, WheelProfile};
 use locotrackwear::params::Params;
-use locotrackwear::wear::maintenance::{flange_dimensions, wheelset_conicity, FlangeDimensions};
+use locotrackwear::wear::maintenance::{
+    flange_dimensions, wheelset_conicity, FlangeDimensions, CONICITY_AMPLITUDE, CONICITY_GRID,
+};
 use std::path::PathBuf;
 
 fn resource(name: &str) -> PathBuf {
@@ -125,12 +127,49 @@ fn a_thinned_flange_reads_thinner_by_the_thinning() {
     close("worn vs new - d", b, expected, 0.02e-3);
 }
 
-#[test]
-fn conicity_of_the_new_pair_is_the_en15302_value_at_3_mm() {
+/// The default wheel profile (new S1002) and the contact geometry on the default rail.
+fn new_profile_and_geometry() -> (WheelProfile, WheelRailGeometry) {
     let p = Params::default();
     let w = WheelProfile::from_csv_file(&resource(&p.contact.wheel_profile)).unwrap();
     let rail = RailProfile::from_csv_file(&resource(&p.contact.rail_profile)).unwrap();
     let g = WheelRailGeometry::new(rail, &w, &p.contact, &p.track, p.vehicle.r0).unwrap();
+    (w, g)
+}
+
+/// The conicity from each wheel's own rolling-radius table (`rolling_radii`, what the
+/// simulation caches per wheel) is bit for bit the EN 15302 method on the pair's
+/// rolling-radius-difference table, for the new pair and for a pair with one worn tread.
+#[test]
+fn conicity_from_the_wheels_own_tables_is_the_pair_table_bit_for_bit() {
+    let (new, g) = new_profile_and_geometry();
+    // a tread hollow of 0.2 mm (Gaussian, 8 mm wide) at s_w = 2 mm on one wheel
+    let (s, r) = new.points();
+    let worn_r: Vec<f64> = s
+        .iter()
+        .zip(r)
+        .map(|(&si, &ri)| ri - 0.2e-3 * (-((si - 2e-3) / 4e-3).powi(2)).exp())
+        .collect();
+    let worn = WheelProfile::from_points(s, &worn_r).unwrap();
+    let mut values = Vec::new();
+    for (l, r) in [(&new, &new), (&new, &worn), (&worn, &new)] {
+        let ys: Vec<f64> = (-16..=16).map(|i| i as f64 * CONICITY_GRID).collect();
+        let dr: Vec<f64> = ys
+            .iter()
+            .map(|&y| rolling_radius_difference(&g, l, r, y))
+            .collect();
+        let pair = equivalent_conicity(&ys, &dr, CONICITY_AMPLITUDE);
+        let own = wheelset_conicity(&g, l, r);
+        assert!(pair.is_finite(), "{pair}");
+        assert_eq!(own.to_bits(), pair.to_bits(), "{own} vs {pair}");
+        values.push(own);
+    }
+    // the worn tread changes the conicity (the test compares different tables)
+    assert!((values[1] - values[0]).abs() > 1e-3, "{values:?}");
+}
+
+#[test]
+fn conicity_of_the_new_pair_is_the_en15302_value_at_3_mm() {
+    let (w, g) = new_profile_and_geometry();
     let c = wheelset_conicity(&g, &w, &w);
     // reference: the same method on a 0.1 mm table
     let ys: Vec<f64> = (-80..=80).map(|i| i as f64 * 1e-4).collect();

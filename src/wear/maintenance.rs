@@ -24,11 +24,15 @@
 //! the amplitude [`CONICITY_AMPLITUDE`] (3 mm, the value EN 15302 and the network statements
 //! quote), by the EN 15302 Annex B method of [`crate::contact::conicity`] on the rolling-radius
 //! difference tabulated every [`CONICITY_GRID`] (0.5 mm) over +-[`CONICITY_SPAN`] (8 mm, room
-//! for the asymmetric motion of a worn pair).
+//! for the asymmetric motion of a worn pair). The difference is that of the two wheels' own
+//! rolling radii, each from its rigid contact alone ([`rolling_radii`]), so a wheel's table is
+//! recomputed only when its own profile changes.
 
-use crate::contact::conicity::{equivalent_conicity, rolling_radius_difference};
+use crate::contact::conicity::equivalent_conicity;
 use crate::contact::geometry::WheelRailGeometry;
 use crate::contact::profile::WheelProfile;
+use crate::contact::{RailPose, WheelsetPose};
+use crate::frame::Side;
 use serde::{Deserialize, Serialize};
 
 /// Height of the flange-thickness measuring point above the tread datum (m).
@@ -41,6 +45,8 @@ pub const CONICITY_AMPLITUDE: f64 = 3e-3;
 pub const CONICITY_GRID: f64 = 0.5e-3;
 /// Half span of that table (m).
 pub const CONICITY_SPAN: f64 = 8e-3;
+/// Number of lateral positions of that table (`2 CONICITY_SPAN / CONICITY_GRID + 1`).
+pub const CONICITY_POINTS: usize = 33;
 
 /// EN 15313 flange dimensions of one wheel (m); NaN where the profile has no such point.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -115,6 +121,48 @@ pub fn flange_dimensions(w: &WheelProfile) -> FlangeDimensions {
     }
 }
 
+/// Lateral wheelset displacement of position `k` of the conicity's table (m).
+fn conicity_y(k: usize) -> f64 {
+    let n = (CONICITY_POINTS / 2) as i32;
+    (k as i32 - n) as f64 * CONICITY_GRID
+}
+
+/// Rolling radius (m) of the `side` wheel with profile `profile` at each lateral position of
+/// the conicity's table, into `out` (`CONICITY_POINTS` values): its rigid contact on the
+/// undisplaced rail of `geom` with the wheelset displaced by `y` (positive left); NaN where the
+/// wheel does not face its rail.
+pub fn rolling_radii(
+    geom: &WheelRailGeometry,
+    side: Side,
+    profile: &WheelProfile,
+    out: &mut [f64],
+) {
+    for (k, r) in out.iter_mut().enumerate().take(CONICITY_POINTS) {
+        let ws = WheelsetPose {
+            y: conicity_y(k),
+            ..Default::default()
+        };
+        *r = geom
+            .rigid_contact(side, profile, &ws, &RailPose::default())
+            .map_or(f64::NAN, |(c, _)| c.rolling_radius);
+    }
+}
+
+/// Equivalent conicity of a wheel pair from the two wheels' rolling-radius tables
+/// ([`rolling_radii`], left and right); NaN where the motion leaves the table or a wheel does
+/// not face its rail.
+pub fn conicity_of_radii(left: &[f64], right: &[f64]) -> f64 {
+    let mut y = [0.0; CONICITY_POINTS];
+    let mut dr = [f64::NAN; CONICITY_POINTS];
+    for k in 0..CONICITY_POINTS {
+        y[k] = conicity_y(k);
+        if let (Some(l), Some(r)) = (left.get(k), right.get(k)) {
+            dr[k] = l - r;
+        }
+    }
+    equivalent_conicity(&y, &dr, CONICITY_AMPLITUDE)
+}
+
 /// Equivalent conicity of the wheel pair `left`, `right` on the undisplaced rails of `geom`
 /// (module doc); NaN where the motion leaves the table or a wheel does not face its rail.
 pub fn wheelset_conicity(
@@ -122,14 +170,9 @@ pub fn wheelset_conicity(
     left: &WheelProfile,
     right: &WheelProfile,
 ) -> f64 {
-    let n = (CONICITY_SPAN / CONICITY_GRID).round() as i32;
-    let mut y = [0.0; 64];
-    let mut dr = [0.0; 64];
-    let m = (2 * n + 1) as usize;
-    debug_assert!(m <= y.len());
-    for (k, i) in (-n..=n).enumerate() {
-        y[k] = i as f64 * CONICITY_GRID;
-        dr[k] = rolling_radius_difference(geom, left, right, y[k]);
-    }
-    equivalent_conicity(&y[..m], &dr[..m], CONICITY_AMPLITUDE)
+    let mut l = [0.0; CONICITY_POINTS];
+    let mut r = [0.0; CONICITY_POINTS];
+    rolling_radii(geom, Side::Left, left, &mut l);
+    rolling_radii(geom, Side::Right, right, &mut r);
+    conicity_of_radii(&l, &r)
 }
