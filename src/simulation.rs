@@ -216,13 +216,12 @@ pub struct Simulation {
     revolutions: [u64; NWHEEL],
     /// Time since the last wear sample (s; `wear.sample_interval`).
     wear_pending: f64,
-    /// Maintenance indicators of the current profiles (updated with each profile update; the
-    /// conicity, a sweep of rigid contacts of about 1 ms per wheel, when it is read:
-    /// [`Self::refresh_indicators`]).
+    /// Flange dimensions of the current profiles (updated with each profile update).
     flange: [FlangeDimensions; NWHEEL],
-    conicity: [f64; 4],
     /// Each wheel's rolling radius at the conicity's lateral positions (`CONICITY_POINTS` per
-    /// wheel, wheel after wheel), and whether its profile changed since they were computed.
+    /// wheel, wheel after wheel), and whether its profile changed since they were computed
+    /// (the conicity, a sweep of rigid contacts of about 1 ms per wheel, is computed when it
+    /// is read: [`Self::refresh_indicators`]).
     radii: Vec<f64>,
     radii_stale: [bool; NWHEEL],
     outputs: Outputs,
@@ -384,7 +383,6 @@ impl Simulation {
             revolutions: [0; NWHEEL],
             wear_pending: 0.0,
             flange: [FlangeDimensions::default(); NWHEEL],
-            conicity: [f64::NAN; 4],
             radii: vec![f64::NAN; NWHEEL * CONICITY_POINTS],
             radii_stale: [true; NWHEEL],
             outputs,
@@ -693,13 +691,12 @@ impl Simulation {
                         self.radii_stale[wi] = false;
                     }
                 }
-                self.conicity[w] = conicity_of_radii(
+                let c = conicity_of_radii(
                     &self.radii[l * n..(l + 1) * n],
                     &self.radii[r * n..(r + 1) * n],
                 );
+                self.outputs.wheelset[w].equivalent_conicity = if c.is_finite() { c } else { 0.0 };
             }
-            let c = self.conicity[w];
-            self.outputs.wheelset[w].equivalent_conicity = if c.is_finite() { c } else { 0.0 };
         }
     }
 
@@ -906,8 +903,7 @@ impl Simulation {
                 out.wear_depth_max = self.wear.max_depth(wi);
             }
             wo.unloading_ratio = unload.max(0.0);
-            let c = self.conicity[w];
-            wo.equivalent_conicity = if c.is_finite() { c } else { 0.0 };
+            // `equivalent_conicity` is written by `refresh_indicators` only
         }
     }
 }

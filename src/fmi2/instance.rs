@@ -269,6 +269,7 @@ impl Instance {
             Access::Torque { index } => Ok(self.torque[index]),
             Access::RealOutput { get, ix } => Ok(get(self.outputs()?, ix)),
             Access::OnDemandOutput { get, ix } => {
+                // builds the simulation in initialization mode, or reports that there is none
                 self.outputs()?;
                 let sim = self
                     .sim
