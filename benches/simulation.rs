@@ -4,8 +4,9 @@
 //! its default settings (implicit wheel/rail coupling, Kik-Piotrowski zones, the model's step:
 //! 2e-4 s, the flexible track's large-step variant) and at 1e-4 s (the flexible default before
 //! session 9): the real-time factor (simulated seconds per wall-clock second, one core), the
-//! same for rigid track with online wear at its default step (4e-4 s, which meets the accuracy
-//! table; and at 1e-4 s), both side by side with the explicit coupling at 2.5e-5 s (wear
+//! same for rigid track with online wear at its default step (5e-4 s, which meets the accuracy
+//! table with the implicit creep damping of the wheelsets; and at the previous default 4e-4 s and
+//! at 1e-4 s), both side by side with the explicit coupling at 2.5e-5 s (wear
 //! sampled every step: the default of session 5) and with the lobe search with Zhai's law at
 //! 5e-5 s (the default of session 6) measured in the same run (speed-up ratios), the default
 //! wear sampling (1 ms) against every-step sampling, the time per internal step split into
@@ -170,17 +171,26 @@ fn main() {
     );
     let mut p = base.clone();
     p.track.flexible = false;
-    // the default step on rigid track: 4e-4 s, which meets every tolerance of the accuracy
-    // table (docs/solver.md); the earlier default 1e-4 s beside it
+    // the default step on rigid track: 5e-4 s, which meets every tolerance of the accuracy
+    // table with the implicit creep damping of the wheelsets (docs/solver.md); the previous
+    // default 4e-4 s (3.33e-4 s at 1 ms communication steps) and the earlier 1e-4 s beside it
     let rigid_4 = run(
-        "rigid track, wear on, default (h = 4e-4 s)",
+        "rigid track, wear on, default (h = 5e-4 s)",
+        p.clone(),
+        seconds,
+    );
+    p.solver.step = 4e-4;
+    let rigid_prev = run(
+        "rigid track, h = 4e-4 s (default before session 15)",
         p.clone(),
         seconds,
     );
     p.solver.step = 1e-4;
     let rigid = run("rigid track, wear on, h = 1e-4 s", p, seconds);
     println!(
-        "rigid track at its default 4e-4 s against 1e-4 s: {:.2}x faster",
+        "rigid track at its default 5e-4 s against 4e-4 s (3.33e-4 s): {:.2}x, against 1e-4 s: \
+         {:.2}x faster",
+        rigid_4.rtf / rigid_prev.rtf,
         rigid_4.rtf / rigid.rtf
     );
     println!(
@@ -253,7 +263,7 @@ fn main() {
     );
     println!(
         "the default against the previous default (lobe search at 5e-5 s): flexible {:.2}x, \
-         rigid at 1e-4 s {:.2}x (at the default 4e-4 s: {:.2}x) faster",
+         rigid at 1e-4 s {:.2}x (at the default 5e-4 s: {:.2}x) faster",
         def.rtf / prev.rtf,
         rigid.rtf / prev_rigid.rtf,
         rigid_4.rtf / prev_rigid.rtf

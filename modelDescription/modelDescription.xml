@@ -640,7 +640,7 @@
       <Real unit="m" min="1e-6" max="0.001" start="0.0001"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="solver.step" valueReference="136" description="Internal integration step h; 0 (default) = chosen by the model: 4e-4 s on rigid track with the Kik-Piotrowski zones (contact.normal_law 2), 2e-4 s on flexible track (implicit coupling, rail modes no denser than the defaults) with either kind of zones (normal_law 2 or 3), else 1e-4 s (the largest steps within the accuracy table&apos;s tolerances); 1e-7 at least otherwise; above 1e-4 s the flexible track&apos;s large-step variant (fastener forcing held over the step, 50 Hz rail-velocity low-pass)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.step" valueReference="136" description="Internal integration step h; 0 (default) = chosen by the model: 5e-4 s on rigid track with the Kik-Piotrowski zones (contact.normal_law 2; 4e-4 s with the explicit coupling), 2e-4 s on flexible track (implicit coupling, rail modes no denser than the defaults) with either kind of zones (normal_law 2 or 3), else 1e-4 s (the largest steps within the accuracy table&apos;s tolerances); 1e-7 at least otherwise; above 1e-4 s the flexible track&apos;s large-step variant (fastener forcing held over the step, 50 Hz rail-velocity low-pass)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="0.01" start="0.0"/>
     </ScalarVariable>
     <!-- index 138 -->

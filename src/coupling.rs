@@ -44,6 +44,17 @@
 //! coupling at 5e-5 s lets the contact alternate; at 1e-4 s the implicit coupling still
 //! alternates there.
 //!
+//! # Implicit creep damping of the wheelsets (implicit coupling, both tracks)
+//! The creep forces damp the wheelsets' velocities strongly: the longitudinal creep force
+//! damps the combination of a wheelset's longitudinal motion and spin at about 1300 1/s, its
+//! lateral motion and yaw at about 400 1/s, beyond the two-step rule's `lambda h < 1` at 1 ms
+//! and alternating from step to step well before (the wear areas were 1-4 % high at 5e-4 s).
+//! Each evaluation therefore also returns each wheel's damping matrix on the wheelset's
+//! longitudinal, lateral, roll, spin and yaw velocities ([`creep_damping`], Kalker's linear
+//! coefficients lowered by FASTSIM's saturation), and the implicit coupling advances those
+//! velocities with the damping taken implicitly (`crate::zhai::damp_implicitly`; the explicit
+//! coupling keeps the explicit rule, as the reference).
+//!
 //! # Rail velocity in the creepages (named simplification)
 //! The rail velocities entering the creepages and the normal relative velocity are passed
 //! through a first-order low-pass with cut-off [`RAIL_VELOCITY_CUTOFF`] (150 Hz): coupled
@@ -150,6 +161,10 @@ pub struct WheelContact {
     pub irregularity: RailPose,
     /// Wear number T gamma (N).
     pub wear_number: f64,
+    /// Damping matrix of this wheel's creep forces on the wheelset's longitudinal, lateral,
+    /// roll, spin and yaw velocities ([`DAMPED_DOFS`], [`creep_damping`]; N s/m, N s, N m s), for
+    /// the implicit creep damping step (`crate::zhai::damp_implicitly`).
+    pub creep_damping: [[f64; 5]; 5],
 }
 
 /// Wall-clock time spent in each part of the coupled step (benchmark instrumentation; off by
@@ -267,6 +282,77 @@ pub fn normal_law_g(cp: &ContactPoint, p: &Params, nominal: f64) -> f64 {
         hertz::zhai_g(cp.rolling_radius, p.contact.hertz_conical)
     } else {
         nominal
+    }
+}
+
+/// The wheelset DOFs (offsets in a wheelset block) whose velocities the creep forces damp
+/// strongly, in the order of [`creep_damping`]: longitudinal, lateral, roll, spin, yaw.
+pub const DAMPED_DOFS: [usize; 5] = [dof::X, dof::Y, dof::ROLL, dof::SPIN, dof::YAW];
+
+/// The damping matrix of one contact's creep forces on the wheelset velocities
+/// `(v_x, v_y, roll_rate, Omega, yaw_rate)` ([`DAMPED_DOFS`]), `D = -d Q / d v` of the
+/// generalised forces `Q` (N s/m, N s, N m s): `D = k11 u u^T + k22 w w^T` with
+/// `u = (1, 0, 0, r_z, -r_y)`, both the generalised force of `F_x` (force, its moment `r_z F_x`
+/// about the axle and `-r_y F_x` about the vertical) and `V d xi_x / d v`
+/// (`crate::contact::creepage`: `xi_x ~ (v_x + Omega r_z - yaw_rate r_y) / V + ...`), and
+/// `w = (0, cos d, sigma r_y sin d - r_z cos d, -sigma r_x sin d, r_x cos d)` the same for
+/// `F_y` along `t_y = (0, cos d, sigma sin d)`;
+/// `k11 = s f11 / V`, `k22 = s f22 / V` with Kalker's linear coefficients
+/// `f11 = G a b C11 = 8 a^2 b / (3 L_x)`, `f22 = 8 a^2 b / (3 L_y)` (from FASTSIM's
+/// flexibilities, so that FASTSIM's no-slip limit is exactly `F = -f xi`) and
+/// `s = min(1, |F| / |(f11 xi_x, f22 xi_y + f23 phi)|)` (`f23 = pi a^3 b / (4 L_phi)`, the
+/// spin's share of the linear lateral force), the ratio of FASTSIM's force to the linear one,
+/// which lowers the coefficients as the contact saturates. Symmetric, positive semi-definite;
+/// the spin creepage's dependence on the yaw rate is left out: any bounded estimate keeps the
+/// implicit step consistent (`crate::zhai`), and this one is the exact derivative in the linear
+/// range (unit test). Zeros without a valid patch.
+pub fn creep_damping(
+    (a, b): (f64, f64),
+    (lx, ly, lphi): (f64, f64, f64),
+    (fx, fy): (f64, f64),
+    cr: &Creepage,
+    cp: &ContactPoint,
+    sigma: f64,
+    speed: f64,
+) -> [[f64; 5]; 5] {
+    let zero = [[0.0; 5]; 5];
+    if !(lx > 0.0 && ly > 0.0 && a > 0.0 && b > 0.0 && speed.abs() > 1e-9) {
+        return zero;
+    }
+    let f11 = 8.0 * a * a * b / (3.0 * lx);
+    let f22 = 8.0 * a * a * b / (3.0 * ly);
+    let f23 = if lphi > 0.0 {
+        std::f64::consts::PI * a * a * a * b / (4.0 * lphi)
+    } else {
+        0.0
+    };
+    let linear = (f11 * cr.xi_x).hypot(f22 * cr.xi_y + f23 * cr.phi);
+    let sat = if linear > 0.0 {
+        (fx.hypot(fy) / linear).min(1.0)
+    } else {
+        1.0
+    };
+    let (k11, k22) = (sat * f11 / speed.abs(), sat * f22 / speed.abs());
+    let (sd, cd) = cp.angle.sin_cos();
+    let u = [1.0, 0.0, 0.0, cp.z, -cp.y];
+    let w = [
+        0.0,
+        cd,
+        sigma * cp.y * sd - cp.z * cd,
+        -sigma * cp.x * sd,
+        cp.x * cd,
+    ];
+    let mut d = zero;
+    for i in 0..5 {
+        for j in i..5 {
+            d[i][j] = k11 * (u[i] * u[j]) + k22 * (w[i] * w[j]);
+            d[j][i] = d[i][j];
+        }
+    }
+    if d.iter().flatten().all(|v| v.is_finite()) {
+        d
+    } else {
+        zero
     }
 }
 
@@ -550,6 +636,7 @@ impl WheelRail {
                     roll: 0.0,
                 };
                 wc.wear_number = 0.0;
+                wc.creep_damping = [[0.0; 5]; 5];
                 // each contact's normal-law constant and force at the searched depth, and its
                 // share of the wheel's contact damping (module docs)
                 let (mut g_law, mut searched) = ([0.0; MAX_CONTACTS], [0.0; MAX_CONTACTS]);
@@ -804,6 +891,20 @@ impl WheelRail {
             wc.force[k] += f[k];
         }
         wc.wear_number += wn;
+        let d = creep_damping(
+            (ell.a, ell.b),
+            self.fastsim.flexibilities(),
+            (fx, fy),
+            cr,
+            cp,
+            sigma,
+            p.vehicle.speed,
+        );
+        for (row, dr) in wc.creep_damping.iter_mut().zip(d) {
+            for (x, dx) in row.iter_mut().zip(dr) {
+                *x += dx;
+            }
+        }
         if wc.count < MAX_CONTACTS {
             wc.contacts[wc.count] = ContactResult {
                 point: *cp,
@@ -888,6 +989,99 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The creep damping matrix is FASTSIM's own derivative in the linear range: for small
+    /// creepages, `-dQ_i / dv_j` by central differences of FASTSIM's forces (the creepages
+    /// moved by `u_j dv / V`, `w_j dv / V`, the generalised forces `u F_x + w F_y`) matches
+    /// [`creep_damping`] within 1 % of its largest entry, on a tread contact and on a flange
+    /// contact (contact angle 60 deg, contact point ahead of the axle); and as the contact
+    /// saturates the coefficients fall with FASTSIM's force.
+    #[test]
+    fn creep_damping_is_fastsim_derivative_in_the_linear_range() {
+        let (g, nu, mu, speed) = (8.2e10, 0.28, 0.3, 16.7);
+        let (a, b, normal) = (6e-3, 4e-3, 1e5);
+        let mut fs = Fastsim::new(50, 16);
+        for (angle, cx, cy, cz, sigma) in [
+            (0.02, 0.0, 0.75, -0.46, 1.0),
+            (1.05, 4e-3, -0.72, -0.48, -1.0),
+        ] {
+            let cp = ContactPoint {
+                angle,
+                x: cx,
+                y: cy,
+                z: cz,
+                ..ContactPoint::default()
+            };
+            let c0 = Creepage {
+                xi_x: 2e-6,
+                xi_y: -1e-6,
+                phi: 0.0,
+            };
+            let sol = fs.solve_forces(a, b, &c0, normal, mu, g, nu);
+            let (fx, fy) = (sol.fx, sol.fy);
+            let d = creep_damping((a, b), fs.flexibilities(), (fx, fy), &c0, &cp, sigma, speed);
+            let (sd, cd) = angle.sin_cos();
+            let u = [1.0, 0.0, 0.0, cz, -cy];
+            let w = [
+                0.0,
+                cd,
+                sigma * cy * sd - cz * cd,
+                -sigma * cx * sd,
+                cx * cd,
+            ];
+            let q = |fs: &mut Fastsim, dv: &[f64; 5]| -> [f64; 5] {
+                let cr = Creepage {
+                    xi_x: c0.xi_x + (0..5).map(|j| u[j] * dv[j]).sum::<f64>() / speed,
+                    xi_y: c0.xi_y + (0..5).map(|j| w[j] * dv[j]).sum::<f64>() / speed,
+                    phi: 0.0,
+                };
+                let s = fs.solve_forces(a, b, &cr, normal, mu, g, nu);
+                std::array::from_fn(|i| u[i] * s.fx + w[i] * s.fy)
+            };
+            let big = d.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+            assert!(big > 0.0);
+            for j in 0..5 {
+                let dv = 1e-7;
+                let mut e = [0.0; 5];
+                e[j] = dv;
+                let qp = q(&mut fs, &e);
+                e[j] = -dv;
+                let qm = q(&mut fs, &e);
+                for i in 0..5 {
+                    let fd = -(qp[i] - qm[i]) / (2.0 * dv);
+                    assert!(
+                        (fd - d[i][j]).abs() <= 0.01 * big,
+                        "angle {angle}: D[{i}][{j}] {} against FASTSIM {fd}",
+                        d[i][j]
+                    );
+                    assert_eq!(d[i][j], d[j][i]);
+                }
+            }
+            // saturated: the coefficients scale with FASTSIM's force over the linear one
+            let sat = Creepage {
+                xi_x: 5e-2,
+                xi_y: 0.0,
+                phi: 0.0,
+            };
+            let s = fs.solve_forces(a, b, &sat, normal, mu, g, nu);
+            let (sfx, sfy) = (s.fx, s.fy);
+            let ds = creep_damping(
+                (a, b),
+                fs.flexibilities(),
+                (sfx, sfy),
+                &sat,
+                &cp,
+                sigma,
+                speed,
+            );
+            let ratio = ds[0][0] / d[0][0];
+            let want = sfx.hypot(sfy) / (d[0][0] * speed * 5e-2);
+            assert!(
+                (ratio - want).abs() < 1e-12 && ratio < 0.1,
+                "{ratio} {want}"
+            );
+        }
+    }
 
     /// A wheel's contacts share its contact damping by their searched normal forces: one
     /// contact takes all of it (exactly 1, the damping of a single contact is `c_n v_n` as

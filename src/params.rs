@@ -525,14 +525,15 @@ impl Default for WearParams {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SolverParams {
     /// Internal integration step h (s); 0 (the default) chooses it ([`Params::internal_step`]):
-    /// with the Kik-Piotrowski zones 4e-4 s on rigid track and [`AUTO_STEP_FLEXIBLE`] (2e-4 s,
+    /// with the Kik-Piotrowski zones [`AUTO_STEP_RIGID`] (5e-4 s; explicit coupling 4e-4 s) on
+    /// rigid track and [`AUTO_STEP_FLEXIBLE`] (2e-4 s,
     /// the large-step variant, [`LARGE_STEP`]) on flexible track with the implicit coupling
     /// and rail modes no denser than the defaults', else 1e-4 s. Shortened R300 case with a
     /// worn root (`fmu_build accuracy run --guard`, against the explicit coupling at 1.25e-5 s,
     /// all 67 metrics of the accuracy table) and the full default case: implicit 2e-4 s,
     /// 1e-4 s and 5e-5 s within every tolerance on flexible track; 3e-4 s diverges in the
-    /// track. Rigid track: the implicit coupling within every tolerance up to 4e-4 s
-    /// (`docs/solver.md`). With the paper's lobe search (`contact.normal_law = 0`) flexible
+    /// track. Rigid track: the implicit coupling (with its implicit wheelset spin) within
+    /// every tolerance up to 5e-4 s at 1 ms communication steps (`docs/solver.md`). With the paper's lobe search (`contact.normal_law = 0`) flexible
     /// track needs 5e-5 s (at 1e-4 s the contact alternates between root and flank, max Q
     /// 196 kN against 62 kN).
     pub step: f64,
@@ -615,8 +616,14 @@ pub struct Params {
 /// [`AUTO_STEP_FLEXIBLE`] applies (s).
 pub const AUTO_STEP: f64 = 1e-4;
 /// The internal step `solver.step = 0` chooses on rigid track with the Kik-Piotrowski zones
-/// (s): the largest step of the rigid track's accuracy table within every tolerance.
-pub const AUTO_STEP_RIGID: f64 = 4e-4;
+/// and the implicit coupling (s): the largest step of the rigid track's accuracy table within
+/// every tolerance at 1 ms communication steps (1e-3 s misses, `docs/solver.md`). The
+/// implicit coupling takes the wheelset spin on its creep forces implicitly
+/// (`crate::zhai::damp_implicitly`); without that the wear areas missed at this step.
+pub const AUTO_STEP_RIGID: f64 = 5e-4;
+/// The same with the explicit coupling (s), which integrates the spin explicitly: the step
+/// measured within every tolerance before the implicit spin step.
+pub const AUTO_STEP_RIGID_EXPLICIT: f64 = 4e-4;
 /// The internal step `solver.step = 0` chooses on flexible track with the Kik-Piotrowski zones
 /// and the implicit coupling, where the rail modes are no denser than the defaults'
 /// ([`TrackParams::within_default_mode_density`]) (s): a large step (see [`LARGE_STEP`]),
@@ -665,7 +672,8 @@ impl Params {
     /// The internal integration step (s): `solver.step`, or where that is 0 the largest step
     /// measured within every tolerance of the accuracy table (`docs/solver.md`):
     /// [`AUTO_STEP_RIGID`] on rigid track with the Kik-Piotrowski zones (one amplitude per
-    /// basin, [`NORMAL_LAW_KIK_PIOTROWSKI`]; strip collocation was not measured there),
+    /// basin, [`NORMAL_LAW_KIK_PIOTROWSKI`]; strip collocation was not measured there; with
+    /// the explicit coupling [`AUTO_STEP_RIGID_EXPLICIT`]),
     /// [`AUTO_STEP_FLEXIBLE`] on flexible track with either kind of zones, the implicit
     /// coupling and rail modes no denser than the defaults', else [`AUTO_STEP`].
     pub fn internal_step(&self) -> f64 {
@@ -675,7 +683,11 @@ impl Params {
         if self.solver.step != 0.0 {
             self.solver.step
         } else if !self.track.flexible && zones {
-            AUTO_STEP_RIGID
+            if self.solver.coupling == COUPLING_IMPLICIT {
+                AUTO_STEP_RIGID
+            } else {
+                AUTO_STEP_RIGID_EXPLICIT
+            }
         } else if self.track.flexible
             && self.contact.uses_zones()
             && self.solver.coupling == COUPLING_IMPLICIT
@@ -721,6 +733,13 @@ mod tests {
             q.internal_step()
         };
         assert_eq!(with(&|q| q.track.flexible = false), AUTO_STEP_RIGID);
+        assert_eq!(
+            with(&|q| {
+                q.track.flexible = false;
+                q.solver.coupling = COUPLING_EXPLICIT;
+            }),
+            AUTO_STEP_RIGID_EXPLICIT
+        );
         assert_eq!(with(&|q| q.solver.coupling = COUPLING_EXPLICIT), AUTO_STEP);
         assert_eq!(with(&|q| q.contact.normal_law = NORMAL_LAW_ZHAI), AUTO_STEP);
         // strip collocation: the flexible track's large step too, not rigid track's

@@ -45,12 +45,12 @@
 
 use crate::contact::geometry::WheelRailGeometry;
 use crate::contact::profile::{RailProfile, WheelProfile};
-use crate::coupling::{wheel_index, VehicleState, WheelRail};
+use crate::coupling::{wheel_index, VehicleState, WheelRail, DAMPED_DOFS};
 pub use crate::coupling::{
     ContactResult, StepTimings, WheelContact, IRREGULARITY_RAMP, NWHEEL, RAIL_VELOCITY_CUTOFF,
 };
 use crate::frame::Side;
-use crate::params::Params;
+use crate::params::{Params, COUPLING_IMPLICIT};
 use crate::track::irregularity::Irregularity;
 use crate::track::layout::{abrupt_cant_deficiency_limit, Layout};
 use crate::track::rigid::Track;
@@ -224,6 +224,11 @@ pub struct Simulation {
     /// is read: [`Self::refresh_indicators`]).
     radii: Vec<f64>,
     radii_stale: [bool; NWHEEL],
+    /// The wheelsets' creep-damped velocities ([`DAMPED_DOFS`]) of t_{n-1} and the damping
+    /// matrices of their creep forces at t_n (`coupling::creep_damping` of both wheels), for
+    /// the implicit creep damping step of the implicit coupling (`zhai::damp_implicitly`).
+    damped_prev: [[f64; 5]; 4],
+    creep_damping: [[[f64; 5]; 5]; 4],
     outputs: Outputs,
     #[serde(skip)]
     timing: Option<StepTimings>,
@@ -385,6 +390,8 @@ impl Simulation {
             flange: [FlangeDimensions::default(); NWHEEL],
             radii: vec![f64::NAN; NWHEEL * CONICITY_POINTS],
             radii_stale: [true; NWHEEL],
+            damped_prev: [[0.0; 5]; 4],
+            creep_damping: [[[0.0; 5]; 5]; 4],
             outputs,
             timing: None,
             warnings,
@@ -591,6 +598,7 @@ impl Simulation {
         };
         let first = self.first;
         // 1. prediction
+        let damped_now = self.damped_velocities();
         zhai::predict(
             &mut self.x,
             &mut self.v,
@@ -608,6 +616,25 @@ impl Simulation {
             zp.phi,
             first,
         );
+        if self.params.solver.coupling == COUPLING_IMPLICIT {
+            // the wheelsets on their creep forces, stiff dampers, taken implicitly
+            let phi = if first { 0.0 } else { zp.phi };
+            let vp = &self.params.vehicle;
+            let mass = [vp.m_w, vp.m_w, vp.i_wx, vp.i_wy, vp.i_wz];
+            let blocks = damped_now
+                .iter()
+                .zip(&self.damped_prev)
+                .zip(&self.creep_damping);
+            for (w, ((now, prev), d)) in blocks.enumerate() {
+                let base = dof::wheelset(w);
+                let mut v = DAMPED_DOFS.map(|off| self.v[base + off]);
+                zhai::damp_implicitly(&mut v, now, prev, &mass, d, h, phi);
+                for (off, vi) in DAMPED_DOFS.iter().zip(v) {
+                    self.v[base + off] = vi;
+                }
+            }
+        }
+        self.damped_prev = damped_now;
         self.steps += 1;
         let t = self.time();
         let s_centre = self.position_at(t);
@@ -624,6 +651,7 @@ impl Simulation {
         std::mem::swap(&mut self.a, &mut self.a_prev);
         std::mem::swap(&mut self.l2_rate, &mut self.l2_rate_prev);
         self.vehicle_accelerations(&loads);
+        self.update_creep_damping();
         if let (Some(t0), Some(t1), Some(t2), Some(t3), Some(tm)) =
             (t0, t1, t2, t3, self.timing.as_mut())
         {
@@ -791,8 +819,33 @@ impl Simulation {
         self.vehicle_accelerations(&loads);
         self.a_prev.copy_from_slice(&self.a);
         self.l2_rate_prev.copy_from_slice(&self.l2_rate);
+        self.update_creep_damping();
+        self.damped_prev = self.damped_velocities();
         self.first = true;
         Ok(())
+    }
+
+    /// The wheelsets' creep damping matrices of the current contacts (`creep_damping`).
+    fn update_creep_damping(&mut self) {
+        for w in 0..4 {
+            let (l, r) = (
+                &self
+                    .wheel_rail
+                    .wheel(wheel_index(w, Side::Left))
+                    .creep_damping,
+                &self
+                    .wheel_rail
+                    .wheel(wheel_index(w, Side::Right))
+                    .creep_damping,
+            );
+            self.creep_damping[w] =
+                std::array::from_fn(|i| std::array::from_fn(|j| l[i][j] + r[i][j]));
+        }
+    }
+
+    /// The current velocities of the creep-damped wheelset DOFs ([`DAMPED_DOFS`]).
+    fn damped_velocities(&self) -> [[f64; 5]; 4] {
+        std::array::from_fn(|w| DAMPED_DOFS.map(|off| self.v[dof::wheelset(w) + off]))
     }
 
     /// Accelerations and damper rates of the vehicle at the current state (into `a`, `l2_rate`).

@@ -732,7 +732,7 @@ pub fn build_table() -> Vec<VariableDef> {
     real(t, "wear.fine_grid", "m", 1e-6, 1e-3, "Spacing of the fine wear accumulation grid", |p| p.wear.fine_grid, |p, v| p.wear.fine_grid = v);
 
     // ---- solver ----
-    real(t, "solver.step", "s", 0.0, 1e-2, "Internal integration step h; 0 (default) = chosen by the model: 4e-4 s on rigid track with the Kik-Piotrowski zones (contact.normal_law 2), 2e-4 s on flexible track (implicit coupling, rail modes no denser than the defaults) with either kind of zones (normal_law 2 or 3), else 1e-4 s (the largest steps within the accuracy table's tolerances); 1e-7 at least otherwise; above 1e-4 s the flexible track's large-step variant (fastener forcing held over the step, 50 Hz rail-velocity low-pass)", |p| p.solver.step, |p, v| p.solver.step = v);
+    real(t, "solver.step", "s", 0.0, 1e-2, "Internal integration step h; 0 (default) = chosen by the model: 5e-4 s on rigid track with the Kik-Piotrowski zones (contact.normal_law 2; 4e-4 s with the explicit coupling), 2e-4 s on flexible track (implicit coupling, rail modes no denser than the defaults) with either kind of zones (normal_law 2 or 3), else 1e-4 s (the largest steps within the accuracy table's tolerances); 1e-7 at least otherwise; above 1e-4 s the flexible track's large-step variant (fastener forcing held over the step, 50 Hz rail-velocity low-pass)", |p| p.solver.step, |p, v| p.solver.step = v);
     real(t, "solver.psi", "1", 0.0, 1.0, "Zhai's integration parameter psi", |p| p.solver.psi, |p, v| p.solver.psi = v);
     real(t, "solver.phi", "1", 0.0, 1.0, "Zhai's integration parameter phi", |p| p.solver.phi, |p, v| p.solver.phi = v);
 

@@ -43,8 +43,29 @@
 //! extension that rescales the history terms by `h / h_prev` and stays second order through
 //! step changes (variable-step Adams-Bashforth-2 for `V`).
 //!
+//! # Stiff damping of velocities (the wheelsets on their creep forces, [`damp_implicitly`])
+//! Velocities with a strong damping, `M v' = -D v + f` (a wheelset on its creep forces: the
+//! longitudinal creep force damps the combination of longitudinal motion and spin at a rate
+//! `f11 (1 / m_w + R^2 / I_wy) / V` summed over the wheels, about 1300 1/s for the default
+//! locomotive), are stable in the two-step rule only for `lambda h < 1` for every eigenvalue
+//! `lambda` of `M^-1 D` (`phi = 1/2`: the roots of `z^2 - (1 - 3x/2) z - x/2` with
+//! `x = lambda h`; at `x = 1` one is -1), and the second root `z ~ -x/2` makes the velocity
+//! alternate from step to step well before that. [`damp_implicitly`] takes the damping with
+//! the trapezoidal rule and the rest with the two-step rule (an implicit-explicit split:
+//! `f = M A + D V` explicit, `-D V` implicit):
+//!
+//! ```text
+//! (M + h D / 2) V(n+1) = M V*(n+1) + h D ((1/2 + phi) V(n) - phi V(n-1))
+//! ```
+//!
+//! where `V*` is the velocity of the explicit predictor. With `D = 0` it is the explicit
+//! scheme; for any bounded `D` the change from it is `O(h^3)` per step (the scheme stays
+//! second order for `phi = 1/2`; `D` only needs to approximate the damping), and for the
+//! damping alone it is A-stable (factor `(1 - x/2) / (1 + x/2)` per step).
+//!
 //! All functions work in place on caller-owned slices and never allocate.
 
+use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 /// Critical `omega h` of the scheme with `psi = phi = 1/2` for an undamped oscillator
@@ -76,6 +97,48 @@ impl Default for ZhaiParams {
     /// `psi = phi = 1/2`, the values of the specification.
     fn default() -> Self {
         Self { psi: 0.5, phi: 0.5 }
+    }
+}
+
+/// The velocities `V(n+1)` of `N` DOFs with the stiff linear damping matrix `d` (symmetric,
+/// positive semi-definite, from the state of t_n) taken implicitly (module docs), in place:
+/// `v` holds the explicit predictor's `V(n+1)` and receives the result; `v_n`, `v_prev` the
+/// velocities of t_n and t_{n-1}; `mass` the DOFs' (diagonal) masses; `phi` Zhai's parameter
+/// (0 on a first or restart step, where `v_prev` is not used). A zero `d`, or one for which
+/// `M + h d / 2` is not positive definite (not finite), leaves `v` unchanged. On the stack.
+pub fn damp_implicitly<const N: usize>(
+    v: &mut [f64; N],
+    v_n: &[f64; N],
+    v_prev: &[f64; N],
+    mass: &[f64; N],
+    d: &[[f64; N]; N],
+    h: f64,
+    phi: f64,
+) {
+    if d.iter().flatten().all(|&x| x == 0.0) {
+        return;
+    }
+    let history: [f64; N] = std::array::from_fn(|i| {
+        if phi == 0.0 {
+            0.5 * v_n[i]
+        } else {
+            (0.5 + phi) * v_n[i] - phi * v_prev[i]
+        }
+    });
+    let a = SMatrix::<f64, N, N>::from_fn(|i, j| {
+        let m = if i == j { mass[i] } else { 0.0 };
+        m + 0.5 * h * d[i][j]
+    });
+    let rhs = SVector::<f64, N>::from_fn(|i, _| {
+        mass[i] * v[i] + h * (0..N).map(|j| d[i][j] * history[j]).sum::<f64>()
+    });
+    if let Some(ch) = a.cholesky() {
+        let x = ch.solve(&rhs);
+        if x.iter().all(|y| y.is_finite()) {
+            for (vi, xi) in v.iter_mut().zip(x.iter()) {
+                *vi = *xi;
+            }
+        }
     }
 }
 

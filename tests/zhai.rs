@@ -3,8 +3,14 @@
 //! limit from the spectral radius of the scheme's amplification matrix (derived here), compared
 //! with the published limit (Zhai 1996: `omega h <= 2` for `psi = phi = 1/2`) and confirmed by
 //! runs just below and just above it. The first-order rule is checked on `y' = -y`.
+//! The implicit treatment of a stiff damping (`damp_implicitly`) is checked on
+//! `v' = -lambda (v - g(t))` and on a two-DOF rank-one damper (the longitudinal creep force on
+//! a wheelset's translation and spin): unchanged with no damping, second order, and stable
+//! where the explicit rule is not.
 
-use locotrackwear::zhai::{predict, predict_first_order, ZhaiParams, STABILITY_LIMIT_OMEGA_H};
+use locotrackwear::zhai::{
+    damp_implicitly, predict, predict_first_order, ZhaiParams, STABILITY_LIMIT_OMEGA_H,
+};
 
 /// Published stability limit of Zhai's method for psi = phi = 1/2 (Zhai 1996, IJNME 39).
 const PUBLISHED_LIMIT: f64 = 2.0;
@@ -310,4 +316,139 @@ fn variable_step_second_order() {
         ZhaiParams::default(),
     );
     assert_eq!((x1, v1), (x2, v2));
+}
+
+/// Integrates the velocity DOFs `M v' = -D v + f(t)` (no displacement dependence) with the
+/// two-step rule and, when `implicit`, the damping taken implicitly; returns the velocities
+/// after `n` steps of `h` and the largest magnitude reached.
+fn run_damped<const N: usize>(
+    mass: [f64; N],
+    d: [[f64; N]; N],
+    f: &dyn Fn(f64) -> [f64; N],
+    v0: [f64; N],
+    h: f64,
+    n: usize,
+    implicit: bool,
+) -> ([f64; N], f64) {
+    let acc = |v: &[f64; N], t: f64| -> [f64; N] {
+        let ft = f(t);
+        std::array::from_fn(|i| (ft[i] - (0..N).map(|j| d[i][j] * v[j]).sum::<f64>()) / mass[i])
+    };
+    let mut x = [0.0; N];
+    let mut v = v0;
+    let mut v_prev = v0;
+    let mut a = acc(&v, 0.0);
+    let mut a_prev = [0.0; N];
+    let mut max_abs = 0.0f64;
+    let p = ZhaiParams::default();
+    for i in 0..n {
+        let first = i == 0;
+        let v_n = v;
+        predict(&mut x, &mut v, &a, &a_prev, h, p, first);
+        if implicit {
+            let phi = if first { 0.0 } else { p.phi };
+            damp_implicitly(&mut v, &v_n, &v_prev, &mass, &d, h, phi);
+        }
+        v_prev = v_n;
+        a_prev = a;
+        a = acc(&v, (i + 1) as f64 * h);
+        for vi in v {
+            max_abs = max_abs.max(vi.abs());
+        }
+    }
+    (v, max_abs)
+}
+
+/// With no damping matrix the implicit step is the explicit rule, bit for bit.
+#[test]
+fn implicit_damping_without_damping_is_the_explicit_rule() {
+    let f = |t: f64| [(30.0 * t).sin(), (7.0 * t).cos()];
+    let zero = [[0.0; 2]; 2];
+    let a = run_damped([2.0, 3.0], zero, &f, [0.1, -0.2], 1e-3, 500, false);
+    let b = run_damped([2.0, 3.0], zero, &f, [0.1, -0.2], 1e-3, 500, true);
+    assert_eq!(a.0.map(f64::to_bits), b.0.map(f64::to_bits));
+}
+
+/// `v' = -lambda (v - sin(w t))` against its closed form: second order with the implicit
+/// damping (as the explicit rule is where it is stable), and stable far beyond the explicit
+/// rule's `lambda h < 1`.
+#[test]
+fn implicit_damping_is_second_order_and_stable_beyond_the_explicit_limit() {
+    let (lambda, w) = (900.0, 60.0);
+    let f = |t: f64| [lambda * (w * t).sin()];
+    // v(t) = A sin(w t) + B cos(w t) + C e^(-lambda t), from v(0) = 0
+    let den = lambda * lambda + w * w;
+    let (a, b) = (lambda * lambda / den, -lambda * w / den);
+    let exact = |t: f64| a * (w * t).sin() + b * (w * t).cos() - b * (-lambda * t).exp();
+    let t_end = 0.1;
+    let err = |h: f64, implicit: bool| {
+        let n = (t_end / h).round() as usize;
+        let (v, _) = run_damped([1.0], [[lambda]], &f, [0.0], h, n, implicit);
+        (v[0] - exact(t_end)).abs()
+    };
+    // order: halving h from lambda h = 0.45 to 0.056
+    let e: Vec<f64> = [5e-4, 2.5e-4, 1.25e-4, 6.25e-5]
+        .iter()
+        .map(|&h| err(h, true))
+        .collect();
+    eprintln!("implicit damping errors on halving h: {e:?}");
+    for k in 1..e.len() {
+        let ratio = e[k - 1] / e[k];
+        assert!(
+            (3.2..5.0).contains(&ratio),
+            "error ratio {ratio:.2} on halving h (errors {e:?})"
+        );
+    }
+    // explicit rule: fine at lambda h = 0.45, unstable at 2.25; implicit: bounded and accurate
+    assert!(err(5e-4, false) < 1e-2);
+    let h = 2.5e-3;
+    let n = (t_end / h).round() as usize;
+    let (_, max_explicit) = run_damped([1.0], [[lambda]], &f, [0.0], h, n, false);
+    let (v, max_implicit) = run_damped([1.0], [[lambda]], &f, [0.0], h, n, true);
+    assert!(
+        max_explicit > 1e3,
+        "explicit rule stayed bounded: {max_explicit}"
+    );
+    assert!(max_implicit < 1.1, "implicit damping grew: {max_implicit}");
+    assert!(
+        (v[0] - exact(t_end)).abs() < 0.05,
+        "{} against {}",
+        v[0],
+        exact(t_end)
+    );
+}
+
+/// A rank-one damper on two DOFs (the longitudinal creep force on a wheelset's translation
+/// `m v_x' = -k (v_x + r Omega)` and spin `I Omega' = -k r (v_x + r Omega)`): its one stiff
+/// mode, `lambda = k (1 / m + r^2 / I)`, is damped implicitly; the undamped combination keeps
+/// its value; the explicit rule diverges at `lambda h = 1.3`.
+#[test]
+fn implicit_damping_of_a_rank_one_coupled_damper() {
+    let (m, i, r, k) = (3562.0, 573.0, -0.625, 1.3e6);
+    let u = [1.0, r];
+    let d = [
+        [k * u[0] * u[0], k * u[0] * u[1]],
+        [k * u[1] * u[0], k * u[1] * u[1]],
+    ];
+    let lambda = k * (1.0 / m + r * r / i);
+    let h = 1.3 / lambda;
+    let none = |_t: f64| [0.0, 0.0];
+    let v0 = [0.01, 0.02];
+    let n = 400;
+    let (_, max_explicit) = run_damped([m, i], d, &none, v0, h, n, false);
+    let (v, max_implicit) = run_damped([m, i], d, &none, v0, h, n, true);
+    assert!(
+        max_explicit > 1.0,
+        "explicit rule stayed bounded: {max_explicit}"
+    );
+    assert!(
+        max_implicit <= 0.0201,
+        "implicit damping grew: {max_implicit}"
+    );
+    // the slip s = u.v decays to zero, and the combination the damper cannot change is kept:
+    // d/dt (r m v_x - I Omega) = -k r s + k r s = 0
+    let slip = u[0] * v[0] + u[1] * v[1];
+    assert!(slip.abs() < 1e-9, "slip {slip}");
+    let inv = |v: [f64; 2]| m * v[0] * r - i * v[1];
+    assert!(((inv(v) - inv(v0)) / inv(v0)).abs() < 1e-9);
 }

@@ -7,8 +7,9 @@
 //! case through the Rust
 //! `Simulation` API (default case: R300, 1090 m, irregularities, online wear) with
 //! communication steps of 1 ms (`--comm-step`; the metrics are sampled at the communication
-//! points, and each communication step runs `ceil(S / h)` equal internal steps, so the 4e-4 s
-//! rigid default runs at 3.33e-4 s with 1 ms and at 4e-4 s with 2 ms) and writes the metrics
+//! points, and each communication step runs `ceil(S / h)` equal internal steps, so a nominal
+//! 4e-4 s runs at 3.33e-4 s with 1 ms and at 4e-4 s with 2 ms; the 5e-4 s rigid default
+//! divides both) and writes the metrics
 //! below as JSON. `accuracy compare REF.json NEW.json...` prints one markdown table row per
 //! metric with the relative difference of each NEW run against REF and whether it meets the
 //! tolerance (exit status non-zero when one does not); it refuses runs of different
@@ -607,7 +608,7 @@ mod tests {
         );
     }
 
-    /// The step the model chooses on rigid track (`solver.step = 0`: 4e-4 s with the zones)
+    /// The step the model chooses on rigid track (`solver.step = 0`: 5e-4 s with the zones)
     /// gives the converged answer (h = 1.25e-5 s) of the same guard case on rigid track.
     #[test]
     fn rigid_default_step_matches_converged_answer() {
