@@ -16,9 +16,8 @@
 //! the FASTSIM grid (as ratios to the flexible track at 1e-4 s, the step at which every one of
 //! them runs), FASTSIM's AVX cell loop against its scalar loop (bit-identical results), and
 //! the contact search interval: the default (the model's: a full search at least every 4th
-//! step on flexible track, every step on rigid track) against a full search every step on
-//! flexible track, and every second step on rigid track (`solver.search_interval = 2`, an
-//! option). Under each case: the wall time of its 1 ms communication steps (median, 99th
+//! step on flexible track, every 2nd step on rigid track since session 15) against a full
+//! search every step. Under each case: the wall time of its 1 ms communication steps (median, 99th
 //! percentile, maximum: the step in which the wheels' per-revolution profile updates fall), the
 //! deadline of a real-time co-simulation.
 //! Set `LTW_BENCH_SECONDS` to change the simulated time per case (default 1 s, after 0.2 s of
@@ -152,8 +151,7 @@ fn main() {
     );
     // the search interval: the default's (a full search at least every 4th step on flexible
     // track; the steps between evaluate the gap at the last search's minima and cols only)
-    // against a full search every step, and on rigid track every second step (an option)
-    // against the default (every step)
+    // against a full search every step, on both tracks
     let mut every_step = base.clone();
     every_step.solver.search_interval = 1;
     let flex_every = run(
@@ -161,12 +159,12 @@ fn main() {
         every_step,
         seconds,
     );
-    let mut every_second = base.clone();
-    every_second.track.flexible = false;
-    every_second.solver.search_interval = 2;
-    let rigid_second = run(
-        "rigid track, full search every 2nd step (interval 2)",
-        every_second,
+    let mut rigid_every = base.clone();
+    rigid_every.track.flexible = false;
+    rigid_every.solver.search_interval = 1;
+    let rigid_every_step = run(
+        "rigid track, full search every step (interval 1, before session 15)",
+        rigid_every,
         seconds,
     );
     let mut p = base.clone();
@@ -174,31 +172,37 @@ fn main() {
     // the default step on rigid track: 5e-4 s, which meets every tolerance of the accuracy
     // table with the implicit creep damping of the wheelsets (docs/solver.md); the previous
     // default 4e-4 s (3.33e-4 s at 1 ms communication steps) and the earlier 1e-4 s beside it
-    let rigid_4 = run(
+    let rigid_def = run(
         "rigid track, wear on, default (h = 5e-4 s)",
         p.clone(),
         seconds,
     );
     p.solver.step = 4e-4;
+    p.solver.search_interval = 1;
     let rigid_prev = run(
-        "rigid track, h = 4e-4 s (default before session 15)",
+        "rigid track, h = 4e-4 s, every step (default before session 15)",
         p.clone(),
         seconds,
     );
     p.solver.step = 1e-4;
-    let rigid = run("rigid track, wear on, h = 1e-4 s", p, seconds);
+    let rigid = run("rigid track, wear on, h = 1e-4 s, every step", p, seconds);
     println!(
-        "rigid track at its default 5e-4 s against 4e-4 s (3.33e-4 s): {:.2}x, against 1e-4 s: \
-         {:.2}x faster",
-        rigid_4.rtf / rigid_prev.rtf,
-        rigid_4.rtf / rigid.rtf
+        "rigid track at its defaults (5e-4 s, interval 2) against 4e-4 s (3.33e-4 s) every step: \
+         {:.2}x, against 1e-4 s: {:.2}x faster",
+        rigid_def.rtf / rigid_prev.rtf,
+        rigid_def.rtf / rigid.rtf
     );
     println!(
         "flexible track: the default search interval ({}) against every step: {:.2}x faster; \
-         rigid track: every 2nd step against the default (every step): {:.2}x faster",
+         rigid track: the default interval ({}) against every step: {:.2}x faster",
         base.search_interval(),
         def.rtf / flex_every.rtf,
-        rigid_second.rtf / rigid_4.rtf
+        {
+            let mut r = base.clone();
+            r.track.flexible = false;
+            r.search_interval()
+        },
+        rigid_def.rtf / rigid_every_step.rtf
     );
     let mut p = base.clone();
     p.wear.enabled = false;
@@ -223,7 +227,7 @@ fn main() {
         "speed-up of the default settings over the explicit coupling at 2.5e-5 s (the old default): \
          flexible {:.2}x, rigid {:.2}x",
         def.rtf / def_ex.rtf,
-        rigid_4.rtf / rigid_ex.rtf
+        rigid_def.rtf / rigid_ex.rtf
     );
     let (def_scalar, rigid_scalar) = run_flexible_and_rigid(
         [
@@ -238,12 +242,12 @@ fn main() {
         "FASTSIM's AVX cell loop against the scalar one (bit-identical results): default {:.2}x, \
          rigid {:.2}x faster per step",
         def_scalar.us_per_step / def.us_per_step,
-        rigid_scalar.us_per_step / rigid_4.us_per_step
+        rigid_scalar.us_per_step / rigid_def.us_per_step
     );
     println!(
         "ratios to default: rigid {:.2}x faster, wear off {:.2}x faster; the default wear sampling \
          (1 ms) is {:.2}x faster than sampling every step",
-        rigid_4.rtf / def.rtf,
+        rigid_def.rtf / def.rtf,
         nowear.rtf / def.rtf,
         def.rtf / every.rtf
     );
@@ -266,7 +270,7 @@ fn main() {
          rigid at 1e-4 s {:.2}x (at the default 5e-4 s: {:.2}x) faster",
         def.rtf / prev.rtf,
         rigid.rtf / prev_rigid.rtf,
-        rigid_4.rtf / prev_rigid.rtf
+        rigid_def.rtf / prev_rigid.rtf
     );
     println!("-- cost of the normal-force laws (contact.normal_law; ratio of us/step to 1e-4 s)");
     for (law, name) in [

@@ -5876,7 +5876,7 @@
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 1446 -->
-    <ScalarVariable name="solver.search_interval" valueReference="1445" description="Implicit coupling: a full contact search of each wheel at least every N internal steps (0, the default: the model chooses, 4 on flexible track with the Kik-Piotrowski zones of either kind, else 1 = every step; the explicit coupling always searches every step); in between, with the zones, the gap is evaluated only at the last full search&apos;s minima and cols, unless the wheel has moved enough relative to the rail for a new minimum to penetrate (the wheels&apos; full searches staggered over the steps)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.search_interval" valueReference="1445" description="Implicit coupling: a full contact search of each wheel at least every N internal steps (0, the default: the model chooses, 4 on flexible track with the Kik-Piotrowski zones of either kind, 2 on rigid track with contact.normal_law 2, else 1 = every step; the explicit coupling always searches every step); in between, with the zones, the gap is evaluated only at the last full search&apos;s minima and cols, unless the wheel has moved enough relative to the rail for a new minimum to penetrate (the wheels&apos; full searches staggered over the steps)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="8" start="0"/>
     </ScalarVariable>
   </ModelVariables>

@@ -631,9 +631,13 @@ pub const AUTO_STEP_RIGID_EXPLICIT: f64 = 4e-4;
 pub const AUTO_STEP_FLEXIBLE: f64 = 2e-4;
 /// The search interval `solver.search_interval = 0` chooses on flexible track with the
 /// Kik-Piotrowski zones (either kind) and the implicit coupling: within every tolerance of
-/// the accuracy table there, as 2 and 8 are (8 saves little more; rigid track misses at 2, so
-/// it keeps 1; `docs/solver.md`).
+/// the accuracy table there, as 2 and 8 are (8 saves little more; `docs/solver.md`).
 pub const AUTO_SEARCH_INTERVAL_FLEXIBLE: i32 = 4;
+/// The search interval `solver.search_interval = 0` chooses on rigid track with the
+/// Kik-Piotrowski zones (one amplitude per basin) and the implicit coupling: within every
+/// tolerance of the accuracy table at the rigid track's 5e-4 s since the implicit creep
+/// damping of the wheelsets (4 misses the leading wheel's P min; `docs/solver.md`).
+pub const AUTO_SEARCH_INTERVAL_RIGID: i32 = 2;
 
 /// Internal steps above this (s) run the flexible track's large-step variant: the fastener
 /// forces drive the rail modes as a zero-order hold over the step (instead of the linear
@@ -701,8 +705,9 @@ impl Params {
 
     /// The contact search interval in internal steps: `solver.search_interval`, or where
     /// that is 0 [`AUTO_SEARCH_INTERVAL_FLEXIBLE`] on flexible track with either kind of
-    /// Kik-Piotrowski zones and the implicit coupling, else 1 (every step). The explicit coupling always
-    /// searches every step.
+    /// Kik-Piotrowski zones and the implicit coupling, [`AUTO_SEARCH_INTERVAL_RIGID`] on rigid
+    /// track with one amplitude per basin and the implicit coupling, else 1 (every step). The
+    /// explicit coupling always searches every step.
     pub fn search_interval(&self) -> u64 {
         if self.solver.coupling != COUPLING_IMPLICIT {
             1
@@ -710,6 +715,8 @@ impl Params {
             self.solver.search_interval as u64
         } else if self.track.flexible && self.contact.uses_zones() {
             AUTO_SEARCH_INTERVAL_FLEXIBLE as u64
+        } else if !self.track.flexible && self.contact.normal_law == NORMAL_LAW_KIK_PIOTROWSKI {
+            AUTO_SEARCH_INTERVAL_RIGID as u64
         } else {
             1
         }
@@ -780,7 +787,17 @@ mod tests {
         };
         assert_eq!(Params::default().solver.search_interval, 0);
         assert_eq!(with(&|_| ()), AUTO_SEARCH_INTERVAL_FLEXIBLE as u64);
-        assert_eq!(with(&|q| q.track.flexible = false), 1);
+        assert_eq!(
+            with(&|q| q.track.flexible = false),
+            AUTO_SEARCH_INTERVAL_RIGID as u64
+        );
+        assert_eq!(
+            with(&|q| {
+                q.track.flexible = false;
+                q.contact.normal_law = NORMAL_LAW_ZONE_STRIPS;
+            }),
+            1
+        );
         assert_eq!(with(&|q| q.solver.coupling = COUPLING_EXPLICIT), 1);
         assert_eq!(
             with(&|q| q.contact.normal_law = NORMAL_LAW_ZONE_STRIPS),

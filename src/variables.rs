@@ -840,7 +840,7 @@ pub fn build_table() -> Vec<VariableDef> {
         }
     }
 
-    integer(t, "solver.search_interval", 0, 8, "Implicit coupling: a full contact search of each wheel at least every N internal steps (0, the default: the model chooses, 4 on flexible track with the Kik-Piotrowski zones of either kind, else 1 = every step; the explicit coupling always searches every step); in between, with the zones, the gap is evaluated only at the last full search's minima and cols, unless the wheel has moved enough relative to the rail for a new minimum to penetrate (the wheels' full searches staggered over the steps)", |p| p.solver.search_interval, |p, v| p.solver.search_interval = v);
+    integer(t, "solver.search_interval", 0, 8, "Implicit coupling: a full contact search of each wheel at least every N internal steps (0, the default: the model chooses, 4 on flexible track with the Kik-Piotrowski zones of either kind, 2 on rigid track with contact.normal_law 2, else 1 = every step; the explicit coupling always searches every step); in between, with the zones, the gap is evaluated only at the last full search's minima and cols, unless the wheel has moved enough relative to the rail for a new minimum to penetrate (the wheels' full searches staggered over the steps)", |p| p.solver.search_interval, |p, v| p.solver.search_interval = v);
 
     std::mem::take(t)
 }
