@@ -13,7 +13,12 @@
 //! below as JSON. `accuracy compare REF.json NEW.json...` prints one markdown table row per
 //! metric with the relative difference of each NEW run against REF and whether it meets the
 //! tolerance (exit status non-zero when one does not); it refuses runs of different
-//! communication steps.
+//! communication steps. Each file records the options that produced it (`options`);
+//! `accuracy rerun [--jobs N] FILE.json...` runs each file's options again and writes it back
+//! (so `fmu_build accuracy rerun --jobs 2 docs/accuracy/*.json` repeats the whole table), and
+//! `accuracy tables DIR` regenerates every comparison table of `DIR` (a markdown file whose
+//! first line is a header `| metric | REF | NEW | error | ...`) from the files with those
+//! labels.
 //!
 //! Metrics, per wheel (8): final wear area; max wear depth and its place on the 1 mm wear
 //! output grid; max Q; max of the 2 m sliding mean of Q/P (EN 14363 style); instantaneous max
@@ -63,6 +68,11 @@ pub struct RunMetrics {
     #[serde(default = "default_comm_step")]
     pub comm_step: f64,
     pub wall_s: f64,
+    /// The `accuracy run` options that produced the run (without `--label` and `--out`), so
+    /// that `accuracy rerun` repeats it exactly (files written before session 15: filled in
+    /// from their settings).
+    #[serde(default)]
+    pub options: Vec<String>,
     pub wheels: Vec<WheelMetrics>,
     /// Leading wheelset: max |elastic lateral rail displacement| (either rail), max gauge
     /// widening, max |rail roll| (m, m, rad).
@@ -344,114 +354,11 @@ pub fn table(reference: &RunMetrics, new: &[RunMetrics]) -> String {
 pub fn accuracy(args: &[String], resources: &Path) -> Result<(), String> {
     match args.first().map(String::as_str) {
         Some("run") => {
-            let mut p = Params::default();
-            let mut stop = None;
-            let mut scale = 1.0;
-            let mut out = None;
-            let mut label = None;
-            let mut comm = COMM_STEP;
-            let mut i = 1;
-            let value = |i: usize| crate::option_value(args, i);
-            while i < args.len() {
-                match args[i].as_str() {
-                    "--comm-step" => {
-                        comm = value(i)?.parse().map_err(|e| format!("--comm-step: {e}"))?;
-                        if !(comm > 0.0 && comm <= 0.1) {
-                            return Err(format!("--comm-step: {comm} is not in (0, 0.1] s"));
-                        }
-                        i += 1;
-                    }
-                    "--step" => {
-                        p.solver.step = value(i)?.parse().map_err(|e| format!("--step: {e}"))?;
-                        i += 1;
-                    }
-                    "--wear-sample-interval" => {
-                        p.wear.sample_interval = value(i)?
-                            .parse()
-                            .map_err(|e| format!("--wear-sample-interval: {e}"))?;
-                        i += 1;
-                    }
-                    "--coupling" => {
-                        p.solver.coupling = locotrackwear::params::coupling_from_name(value(i)?)
-                            .ok_or_else(|| format!("--coupling: unknown {}", value(i).unwrap()))?;
-                        i += 1;
-                    }
-                    "--stop-time" => {
-                        stop = Some(
-                            value(i)?
-                                .parse::<f64>()
-                                .map_err(|e| format!("--stop-time: {e}"))?,
-                        );
-                        i += 1;
-                    }
-                    "--length-scale" => {
-                        scale = value(i)?
-                            .parse()
-                            .map_err(|e| format!("--length-scale: {e}"))?;
-                        i += 1;
-                    }
-                    "--mileage-factor" => {
-                        p.wear.mileage_factor = value(i)?
-                            .parse()
-                            .map_err(|e| format!("--mileage-factor: {e}"))?;
-                        i += 1;
-                    }
-                    "--out" => {
-                        out = Some(value(i)?.to_string());
-                        i += 1;
-                    }
-                    "--label" => {
-                        label = Some(value(i)?.to_string());
-                        i += 1;
-                    }
-                    "--set" => {
-                        let set = crate::run::parse_setting(value(i)?)?;
-                        crate::run::apply_settings(&[set], &mut p)?;
-                        i += 1;
-                    }
-                    "--rigid" => p.track.flexible = false,
-                    "--fixed" => p.wear.update_strategy = 0,
-                    "--guard" => {
-                        let (step, coupling) = (p.solver.step, p.solver.coupling);
-                        p = guard_params();
-                        p.solver.step = step;
-                        p.solver.coupling = coupling;
-                        stop = stop.or(Some(GUARD_STOP_TIME));
-                    }
-                    other => return Err(format!("accuracy run: unknown option {other}")),
-                }
-                i += 1;
-            }
-            p.layout.scale(scale);
-            locotrackwear::variables::validate_params(&p)?;
-            let stop = stop.unwrap_or(p.layout.total_length() / p.vehicle.speed);
-            let label = label.unwrap_or_else(|| {
-                format!(
-                    "{}-{:e}-{}-{}",
-                    coupling_name(&p),
-                    p.internal_step(),
-                    if p.track.flexible { "flex" } else { "rigid" },
-                    if p.wear.update_strategy == 1 {
-                        "rev"
-                    } else {
-                        "fixed"
-                    }
-                )
-            });
-            let m = run_metrics(p, stop, comm, resources, &label, true)?;
-            let json = serde_json::to_string_pretty(&m).map_err(|e| e.to_string())?;
-            match out {
-                Some(f) => {
-                    if let Some(d) = Path::new(&f).parent() {
-                        std::fs::create_dir_all(d).map_err(|e| format!("{}: {e}", d.display()))?;
-                    }
-                    std::fs::write(&f, json).map_err(|e| format!("{f}: {e}"))?;
-                    println!("accuracy: {label}: {:.0} s wall; wrote {f}", m.wall_s);
-                }
-                None => println!("{json}"),
-            }
-            Ok(())
+            let (m, out) = run_options(&args[1..], resources, true)?;
+            write_run(&m, out.as_deref())
         }
+        Some("rerun") => rerun(&args[1..], resources),
+        Some("tables") => tables(&args[1..]),
         Some("compare") => {
             if args.len() < 3 {
                 return Err("accuracy compare REF.json NEW.json [NEW.json...]".into());
@@ -477,8 +384,268 @@ pub fn accuracy(args: &[String], resources: &Path) -> Result<(), String> {
             }
             Ok(())
         }
-        _ => Err("usage: accuracy run [options] | accuracy compare REF.json NEW.json...".into()),
+        _ => Err(
+            "usage: accuracy run [options] | accuracy compare REF.json NEW.json... | \
+                  accuracy rerun [--jobs N] FILE.json... | accuracy tables DIR"
+                .into(),
+        ),
     }
+}
+
+/// Runs one case from `accuracy run`'s options (`args`, without the subcommand); returns its
+/// metrics, with the options recorded, and the `--out` file if given.
+fn run_options(
+    args: &[String],
+    resources: &Path,
+    progress: bool,
+) -> Result<(RunMetrics, Option<String>), String> {
+    let mut p = Params::default();
+    let mut stop = None;
+    let mut scale = 1.0;
+    let mut out = None;
+    let mut label = None;
+    let mut comm = COMM_STEP;
+    let mut i = 0;
+    let value = |i: usize| crate::option_value(args, i);
+    while i < args.len() {
+        match args[i].as_str() {
+            "--comm-step" => {
+                comm = value(i)?.parse().map_err(|e| format!("--comm-step: {e}"))?;
+                if !(comm > 0.0 && comm <= 0.1) {
+                    return Err(format!("--comm-step: {comm} is not in (0, 0.1] s"));
+                }
+                i += 1;
+            }
+            "--step" => {
+                p.solver.step = value(i)?.parse().map_err(|e| format!("--step: {e}"))?;
+                i += 1;
+            }
+            "--wear-sample-interval" => {
+                p.wear.sample_interval = value(i)?
+                    .parse()
+                    .map_err(|e| format!("--wear-sample-interval: {e}"))?;
+                i += 1;
+            }
+            "--coupling" => {
+                p.solver.coupling = locotrackwear::params::coupling_from_name(value(i)?)
+                    .ok_or_else(|| format!("--coupling: unknown {}", value(i).unwrap()))?;
+                i += 1;
+            }
+            "--stop-time" => {
+                stop = Some(
+                    value(i)?
+                        .parse::<f64>()
+                        .map_err(|e| format!("--stop-time: {e}"))?,
+                );
+                i += 1;
+            }
+            "--length-scale" => {
+                scale = value(i)?
+                    .parse()
+                    .map_err(|e| format!("--length-scale: {e}"))?;
+                i += 1;
+            }
+            "--mileage-factor" => {
+                p.wear.mileage_factor = value(i)?
+                    .parse()
+                    .map_err(|e| format!("--mileage-factor: {e}"))?;
+                i += 1;
+            }
+            "--out" => {
+                out = Some(value(i)?.to_string());
+                i += 1;
+            }
+            "--label" => {
+                label = Some(value(i)?.to_string());
+                i += 1;
+            }
+            "--set" => {
+                let set = crate::run::parse_setting(value(i)?)?;
+                crate::run::apply_settings(&[set], &mut p)?;
+                i += 1;
+            }
+            "--rigid" => p.track.flexible = false,
+            "--fixed" => p.wear.update_strategy = 0,
+            "--guard" => {
+                let (step, coupling) = (p.solver.step, p.solver.coupling);
+                p = guard_params();
+                p.solver.step = step;
+                p.solver.coupling = coupling;
+                stop = stop.or(Some(GUARD_STOP_TIME));
+            }
+            other => return Err(format!("accuracy run: unknown option {other}")),
+        }
+        i += 1;
+    }
+    p.layout.scale(scale);
+    locotrackwear::variables::validate_params(&p)?;
+    let stop = stop.unwrap_or(p.layout.total_length() / p.vehicle.speed);
+    let label = label.unwrap_or_else(|| {
+        format!(
+            "{}-{:e}-{}-{}",
+            coupling_name(&p),
+            p.internal_step(),
+            if p.track.flexible { "flex" } else { "rigid" },
+            if p.wear.update_strategy == 1 {
+                "rev"
+            } else {
+                "fixed"
+            }
+        )
+    });
+    let mut m = run_metrics(p, stop, comm, resources, &label, progress)?;
+    m.options = recorded_options(args);
+    Ok((m, out))
+}
+
+/// `args` without `--label` and `--out` and their values.
+fn recorded_options(args: &[String]) -> Vec<String> {
+    let mut v = Vec::new();
+    let mut i = 0;
+    while i < args.len() {
+        if args[i] == "--label" || args[i] == "--out" {
+            i += 2;
+            continue;
+        }
+        v.push(args[i].clone());
+        i += 1;
+    }
+    v
+}
+
+/// Writes `m` as JSON to `out` (creating its folder), or prints it.
+fn write_run(m: &RunMetrics, out: Option<&str>) -> Result<(), String> {
+    let json = serde_json::to_string_pretty(m).map_err(|e| e.to_string())?;
+    match out {
+        Some(f) => {
+            if let Some(d) = Path::new(f).parent() {
+                std::fs::create_dir_all(d).map_err(|e| format!("{}: {e}", d.display()))?;
+            }
+            std::fs::write(f, json).map_err(|e| format!("{f}: {e}"))?;
+            println!("accuracy: {}: {:.0} s wall; wrote {f}", m.label, m.wall_s);
+        }
+        None => println!("{json}"),
+    }
+    Ok(())
+}
+
+fn read_run(f: &str) -> Result<RunMetrics, String> {
+    let t = std::fs::read_to_string(f).map_err(|e| format!("{f}: {e}"))?;
+    serde_json::from_str(&t).map_err(|e| format!("{f}: {e}"))
+}
+
+/// `accuracy rerun [--jobs N] FILE.json...`: runs each file's recorded options again (its
+/// label kept) and writes the result back to the file, `N` runs at a time (default 1); the
+/// longest recorded runs first.
+fn rerun(args: &[String], resources: &Path) -> Result<(), String> {
+    let mut jobs = 1usize;
+    let mut files = Vec::new();
+    let mut i = 0;
+    while i < args.len() {
+        if args[i] == "--jobs" {
+            jobs = crate::option_value(args, i)?
+                .parse()
+                .map_err(|e| format!("--jobs: {e}"))?;
+            i += 2;
+            continue;
+        }
+        files.push(args[i].clone());
+        i += 1;
+    }
+    if files.is_empty() || jobs == 0 {
+        return Err("accuracy rerun [--jobs N] FILE.json...".into());
+    }
+    let mut runs = Vec::new();
+    for f in &files {
+        let m = read_run(f)?;
+        if m.options.is_empty() {
+            return Err(format!("{f}: no recorded options"));
+        }
+        runs.push((f.clone(), m));
+    }
+    runs.sort_by(|a, b| b.1.wall_s.total_cmp(&a.1.wall_s));
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let errors = std::sync::Mutex::new(Vec::new());
+    std::thread::scope(|scope| {
+        for _ in 0..jobs.min(runs.len()) {
+            scope.spawn(|| loop {
+                let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some((f, old)) = runs.get(k) else {
+                    break;
+                };
+                let mut opts = old.options.clone();
+                opts.extend(["--label".to_string(), old.label.clone()]);
+                let r =
+                    run_options(&opts, resources, false).and_then(|(m, _)| write_run(&m, Some(f)));
+                if let Err(e) = r {
+                    errors.lock().map(|mut v| v.push(format!("{f}: {e}"))).ok();
+                }
+            });
+        }
+    });
+    let errors = errors.into_inner().unwrap_or_default();
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(errors.join("\n"))
+    }
+}
+
+/// `accuracy tables DIR`: regenerates every table in `DIR` (a markdown file whose first line
+/// is a comparison header, `| metric | REF | NEW | error | ...`) from the JSON files of `DIR`
+/// with those labels, the first the reference; prints each file's count of comparisons
+/// outside tolerance.
+fn tables(args: &[String]) -> Result<(), String> {
+    let [dir] = args else {
+        return Err("accuracy tables DIR".into());
+    };
+    let mut by_label = std::collections::BTreeMap::new();
+    let mut mds = Vec::new();
+    let entries = std::fs::read_dir(dir).map_err(|e| format!("{dir}: {e}"))?;
+    for e in entries {
+        let path = e.map_err(|e| e.to_string())?.path();
+        match path.extension().and_then(|x| x.to_str()) {
+            Some("json") => {
+                let m = read_run(&path.to_string_lossy())?;
+                if let Some(other) = by_label.insert(m.label.clone(), m) {
+                    return Err(format!("{dir}: label {} appears twice", other.label));
+                }
+            }
+            Some("md") => mds.push(path),
+            _ => {}
+        }
+    }
+    mds.sort();
+    for md in mds {
+        let text = std::fs::read_to_string(&md).map_err(|e| format!("{}: {e}", md.display()))?;
+        let head = text.lines().next().unwrap_or("");
+        if !head.starts_with("| metric |") {
+            continue;
+        }
+        let labels: Vec<&str> = head
+            .trim_matches('|')
+            .split('|')
+            .map(str::trim)
+            .skip(1)
+            .filter(|c| *c != "error")
+            .collect();
+        let runs = labels
+            .iter()
+            .map(|l| {
+                by_label
+                    .get(*l)
+                    .cloned()
+                    .ok_or_else(|| format!("{}: no run labelled {l}", md.display()))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let Some((r, news)) = runs.split_first() else {
+            continue;
+        };
+        std::fs::write(&md, table(r, news)).map_err(|e| format!("{}: {e}", md.display()))?;
+        let n: usize = news.iter().map(|n| failures(r, n).len()).sum();
+        println!("{}: {n} outside tolerance", md.display());
+    }
+    Ok(())
 }
 
 /// The shortened guard case of `make test`: R300 with 142 mm cant, 10 m tangent (the whole
@@ -511,6 +678,65 @@ mod tests {
 
     fn resources() -> std::path::PathBuf {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("resources")
+    }
+
+    /// `accuracy run` records its options (without `--label`, `--out`), `accuracy rerun`
+    /// repeats a file from them bit for bit (wall time aside), and `accuracy tables`
+    /// regenerates a table from its header's labels.
+    #[test]
+    fn rerun_repeats_a_run_from_its_recorded_options_and_tables_regenerate() {
+        let dir = std::env::temp_dir().join(format!("ltw_accuracy_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let f = |name: &str| dir.join(name).to_string_lossy().into_owned();
+        let args = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        let (a, b) = (f("a.json"), f("b.json"));
+        let short = ["--guard", "--rigid", "--stop-time", "0.05"];
+        let mut run_a = args(&short);
+        run_a.extend(args(&["--step", "5e-4", "--label", "A", "--out", &a]));
+        accuracy(&[vec!["run".to_string()], run_a].concat(), &resources()).unwrap();
+        let mut run_b = args(&short);
+        run_b.extend(args(&[
+            "--step",
+            "1e-4",
+            "--set",
+            "solver.search_interval=1",
+        ]));
+        run_b.extend(args(&["--label", "B", "--out", &b]));
+        accuracy(&[vec!["run".to_string()], run_b].concat(), &resources()).unwrap();
+        let before = read_run(&b).unwrap();
+        assert_eq!(
+            before.options,
+            args(&[
+                "--guard",
+                "--rigid",
+                "--stop-time",
+                "0.05",
+                "--step",
+                "1e-4",
+                "--set",
+                "solver.search_interval=1"
+            ])
+        );
+        accuracy(&args(&["rerun", "--jobs", "2", &a, &b]), &resources()).unwrap();
+        let after = read_run(&b).unwrap();
+        assert_eq!(after.label, "B");
+        let strip = |m: &RunMetrics| RunMetrics {
+            wall_s: 0.0,
+            ..m.clone()
+        };
+        assert_eq!(strip(&before), strip(&after));
+        let md = f("t-table.md");
+        std::fs::write(&md, "| metric | A | B | error |\n").unwrap();
+        accuracy(&args(&["tables", &dir.to_string_lossy()]), &resources()).unwrap();
+        let want = table(&read_run(&a).unwrap(), &[after]);
+        assert_eq!(std::fs::read_to_string(&md).unwrap(), want);
+        // a file without recorded options is refused
+        let mut old = read_run(&a).unwrap();
+        old.options.clear();
+        std::fs::write(&a, serde_json::to_string(&old).unwrap()).unwrap();
+        let e = accuracy(&args(&["rerun", &a]), &resources()).unwrap_err();
+        assert!(e.contains("no recorded options"), "{e}");
+        std::fs::remove_dir_all(&dir).ok();
     }
 
     #[test]

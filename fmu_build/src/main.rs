@@ -41,7 +41,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-const USAGE: &str = "usage: fmu_build <xml | fmu | doc [--docs DIR] [--out DIR] | run [--fmu PATH] [--stop-time T] [--step H] [--every N] [--set NAME=VALUE]... [--out-dir DIR] [--outputs PATTERN,...] [--all-outputs] [--progress-every S] | study [--stop-time T] [--rigid] [--fixed] [--mileage-factor F] [--out DIR] | cases [--list] [--only ID,...] [--length-scale F] [--jobs N] [--set NAME=VALUE]... [--progress-every S] [--out DIR] | accuracy run|compare ... | crosscheck [--fmu PATH] [--stop-time T] [--interval S] [--out DIR] | contact [--help] ...>";
+const USAGE: &str = "usage: fmu_build <xml | fmu | doc [--docs DIR] [--out DIR] | run [--fmu PATH] [--stop-time T] [--step H] [--every N] [--set NAME=VALUE]... [--out-dir DIR] [--outputs PATTERN,...] [--all-outputs] [--progress-every S] | study [--stop-time T] [--rigid] [--fixed] [--mileage-factor F] [--out DIR] | cases [--list] [--only ID,...] [--length-scale F] [--jobs N] [--set NAME=VALUE]... [--progress-every S] [--out DIR] | accuracy run|compare|rerun|tables ... | crosscheck [--fmu PATH] [--stop-time T] [--interval S] [--out DIR] | contact [--help] ...>";
 
 /// The profile directory shipped in the FMU's resources.
 fn resources_dir() -> PathBuf {
