@@ -87,7 +87,8 @@ use crate::contact::creepage::{creepages_and_normal_velocity, Creepage, Wheelset
 use crate::contact::fastsim::Fastsim;
 use crate::contact::geometry::{SearchMemo, WheelRailGeometry};
 use crate::contact::hertz;
-use crate::contact::profile::WheelProfile;
+use crate::contact::profile::{ProfileError, WheelProfile};
+use crate::contact::spline::SplineWork;
 use crate::contact::{ContactPoint, ContactSet, RailPose, WheelsetPose, MAX_CONTACTS};
 use crate::frame::Side;
 use crate::params::{is_large_step, Params, COUPLING_IMPLICIT, NORMAL_LAW_HERTZ};
@@ -476,6 +477,21 @@ impl WheelRail {
     pub fn set_profile(&mut self, wi: usize, profile: WheelProfile) {
         self.profiles[wi] = profile;
         self.search_memo[wi].invalidate();
+    }
+
+    /// Wheel `wi`'s profile refitted in place to the points `(s, r)`
+    /// ([`WheelProfile::refit_points`]: no allocation once `work` has grown); on an error the
+    /// profile is unchanged.
+    pub fn refit_profile(
+        &mut self,
+        wi: usize,
+        s: &[f64],
+        r: &[f64],
+        work: &mut SplineWork,
+    ) -> Result<(), ProfileError> {
+        self.profiles[wi].refit_points(s, r, work)?;
+        self.search_memo[wi].invalidate();
+        Ok(())
     }
 
     /// Contact forces of every wheel at the predicted state `vs`, written into the wheel

@@ -45,6 +45,7 @@
 
 use crate::contact::geometry::WheelRailGeometry;
 use crate::contact::profile::{RailProfile, WheelProfile};
+use crate::contact::spline::SplineWork;
 use crate::coupling::{wheel_index, VehicleState, WheelRail, DAMPED_DOFS};
 pub use crate::coupling::{
     ContactResult, StepTimings, WheelContact, IRREGULARITY_RAMP, NWHEEL, RAIL_VELOCITY_CUTOFF,
@@ -213,6 +214,8 @@ pub struct Simulation {
     // per-step work data (no allocation in the loop)
     frames: [BodyFrame; NBODY],
     profile_buf: (Vec<f64>, Vec<f64>),
+    #[serde(skip)]
+    spline_work: SplineWork,
     revolutions: [u64; NWHEEL],
     /// Time since the last wear sample (s; `wear.sample_interval`).
     wear_pending: f64,
@@ -385,6 +388,7 @@ impl Simulation {
             torque: [0.0; 4],
             frames: [BodyFrame::default(); NBODY],
             profile_buf: (Vec::new(), Vec::new()),
+            spline_work: SplineWork::default(),
             revolutions: [0; NWHEEL],
             wear_pending: 0.0,
             flange: [FlangeDimensions::default(); NWHEEL],
@@ -684,14 +688,13 @@ impl Simulation {
     /// Removes the wear of the last revolution from wheel `wi`'s profile.
     fn update_wheel_profile(&mut self, wi: usize) -> Result<(), SimError> {
         let (s, r) = self.wheel_rail.profile(wi).points();
-        let (s, r) = (s.to_vec(), r.to_vec());
         let (so, ro) = &mut self.profile_buf;
-        self.wear.update_profile(wi, &s, &r, so, ro);
-        let prof = WheelProfile::from_points(so, ro).map_err(|e| {
-            SimError::Unstable(format!("worn profile of wheel {} rejected: {e}", wi + 1))
-        })?;
-        self.wheel_rail.set_profile(wi, prof);
-        Ok(())
+        self.wear.update_profile(wi, s, r, so, ro);
+        self.wheel_rail
+            .refit_profile(wi, so, ro, &mut self.spline_work)
+            .map_err(|e| {
+                SimError::Unstable(format!("worn profile of wheel {} rejected: {e}", wi + 1))
+            })
     }
 
     /// Maintenance indicators of wheel `wi` and of its wheelset's pair (`wear::maintenance`).

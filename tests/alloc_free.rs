@@ -1,8 +1,9 @@
 //! The per-step loop allocates nothing: a counting global allocator around `do_step` on the
 //! default case (flexible track, contact, FASTSIM, online wear, window shifts), with the
-//! explicit and with the implicit wheel/rail coupling, in every communication step without a
-//! wheel revolution (the per-revolution profile update may allocate; it runs ~4 times per
-//! second per wheel, the eight wheels at staggered phases).
+//! explicit and with the implicit wheel/rail coupling, in every communication step, those
+//! with a wheel's per-revolution profile update included (its work vectors and the wheel's
+//! profile are reused once the first update has grown them; the eight wheels update at
+//! staggered phases, ~4 times per second each).
 
 use locotrackwear::params::{
     Params, COUPLING_EXPLICIT, COUPLING_IMPLICIT, NORMAL_LAW_HERTZ, NORMAL_LAW_KIK_PIOTROWSKI,
@@ -38,7 +39,7 @@ static GLOBAL: Counting = Counting;
 /// laws (the latter samples strips and solves the lobes' interaction in every search). One
 /// test: the allocation counter is global, so the cases must not run in parallel threads.
 #[test]
-fn step_loop_allocates_nothing_between_revolutions() {
+fn step_loop_allocates_nothing() {
     for coupling in [COUPLING_EXPLICIT, COUPLING_IMPLICIT] {
         let mut p = Params::default();
         p.solver.coupling = coupling;
@@ -62,29 +63,25 @@ fn allocation_free(p: Params) {
     for _ in 0..260 {
         sim.do_step(1e-3).unwrap();
     }
-    // 0.26 s .. 0.44 s: several window shifts (every 33 ms); the wheels' staggered
-    // revolutions (one every ~30 ms, `simulation::revolution_phase`) fall in some steps, which
-    // are left out
-    let (mut checked, mut with_revolution) = (0, 0);
+    // 0.26 s .. 0.44 s: several window shifts (every 33 ms) and the wheels' staggered
+    // revolutions with their profile updates (one every ~30 ms, `simulation::revolution_phase`)
+    let mut with_revolution = 0;
     for k in 0..180 {
         let revs = sim.revolutions();
         let before = ALLOCS.load(Ordering::Relaxed);
         sim.do_step(1e-3).unwrap();
         let after = ALLOCS.load(Ordering::Relaxed);
-        if sim.revolutions() != revs {
-            with_revolution += 1;
-            continue;
-        }
-        checked += 1;
+        let revolution = sim.revolutions() != revs;
+        with_revolution += usize::from(revolution);
         assert_eq!(
             after - before,
             0,
-            "{} allocations in communication step {k} (no revolution in it)",
+            "{} allocations in communication step {k} (a wheel revolution in it: {revolution})",
             after - before
         );
     }
     assert!(
-        checked >= 170 && with_revolution >= 4,
-        "{checked} steps checked, {with_revolution} with a revolution"
+        with_revolution >= 4,
+        "{with_revolution} steps with a revolution"
     );
 }

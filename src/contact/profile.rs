@@ -40,7 +40,7 @@
 //! Curvature: signed curvature of the profile curve, positive where the body is convex (wheel
 //! tread crown, rail crown): wheel `-r'' / (1 + r'^2)^(3/2)`, rail `-z'' / (1 + z'^2)^(3/2)`.
 
-use super::spline::{lambda_for_cutoff, CubicSpline};
+use super::spline::{lambda_for_cutoff, CubicSpline, SplineWork};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::path::Path;
@@ -222,6 +222,29 @@ impl Curve {
         Ok(Self { spline, s, v })
     }
 
+    /// [`Self::exact`] into `self` for knots on a uniform grid (a worn profile on its
+    /// wheel's own knots), reusing its storage: no allocation once it has grown, the same
+    /// curve bit for bit. Other knots are resampled as by [`Self::exact`] (allocating).
+    fn exact_into(
+        &mut self,
+        x: &[f64],
+        y: &[f64],
+        work: &mut SplineWork,
+    ) -> Result<(), ProfileError> {
+        self.spline
+            .interpolate_into(x, y, work)
+            .map_err(ProfileError::Invalid)?;
+        if !self.spline.is_uniform() {
+            *self = Self::exact(x, y)?;
+            return Ok(());
+        }
+        self.s.clear();
+        self.s.extend_from_slice(x);
+        self.v.clear();
+        self.v.extend_from_slice(y);
+        Ok(())
+    }
+
     fn check_points(s: &[f64], r: &[f64]) -> Result<(), ProfileError> {
         if s.len() != r.len() {
             return Err(ProfileError::Invalid(format!(
@@ -302,6 +325,22 @@ impl WheelProfile {
             curve: Curve::exact(s, r)?,
             flange_back: s[s.len() - 1],
         })
+    }
+
+    /// [`from_points`](Self::from_points) into `self` (the per-revolution update of a worn
+    /// profile on the wheel's own knots): the same profile bit for bit, reusing the storage
+    /// and the work vectors `work`, so no allocation once they have grown. On an error `self`
+    /// is unchanged.
+    pub fn refit_points(
+        &mut self,
+        s: &[f64],
+        r: &[f64],
+        work: &mut SplineWork,
+    ) -> Result<(), ProfileError> {
+        Curve::check_points(s, r)?;
+        self.curve.exact_into(s, r, work)?;
+        self.flange_back = s[s.len() - 1];
+        Ok(())
     }
 
     /// Like [`from_points`](Self::from_points) but keeping a given flange-back coordinate

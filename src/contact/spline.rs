@@ -23,6 +23,15 @@
 use serde::{Deserialize, Serialize};
 
 /// A C2 piecewise cubic on knots `x_0 < ... < x_{n-1}` (n >= 2).
+/// Work vectors of [`CubicSpline::interpolate_into`] (kept by the caller and reused).
+#[derive(Debug, Clone, Default)]
+pub struct SplineWork {
+    m: Vec<f64>,
+    diag: Vec<f64>,
+    rhs: Vec<f64>,
+    up: Vec<f64>,
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CubicSpline {
     x: Vec<f64>,
@@ -70,16 +79,31 @@ fn check_knots(x: &[f64], y: &[f64], min: usize) -> Result<(), String> {
 impl CubicSpline {
     /// Natural cubic interpolating spline through `(x_i, y_i)`, `x` strictly increasing, n >= 2.
     pub fn interpolate(x: &[f64], y: &[f64]) -> Result<Self, String> {
+        let mut s = Self::empty();
+        s.interpolate_into(x, y, &mut SplineWork::default())?;
+        Ok(s)
+    }
+
+    /// [`Self::interpolate`] into `self`, reusing its storage and the work vectors `work`
+    /// (no allocation once they have grown to the number of knots; the same arithmetic, so
+    /// the same spline bit for bit). On an error `self` is unchanged.
+    pub fn interpolate_into(
+        &mut self,
+        x: &[f64],
+        y: &[f64],
+        work: &mut SplineWork,
+    ) -> Result<(), String> {
         check_knots(x, y, 2)?;
         let n = x.len();
-        let mut m = vec![0.0; n]; // second derivatives
+        let SplineWork { m, diag, rhs, up } = work;
+        m.clear();
+        m.resize(n, 0.0); // second derivatives
         if n > 2 {
-            // Tridiagonal system for m_1..m_{n-2}:
-            // h_{i-1} m_{i-1} + 2 (h_{i-1} + h_i) m_i + h_i m_{i+1} = 6 (s_i - s_{i-1})
             let k = n - 2;
-            let mut diag = vec![0.0; k];
-            let mut rhs = vec![0.0; k];
-            let mut up = vec![0.0; k];
+            for v in [&mut *diag, &mut *rhs, &mut *up] {
+                v.clear();
+                v.resize(k, 0.0);
+            }
             for j in 0..k {
                 let i = j + 1;
                 let h0 = x[i] - x[i - 1];
@@ -88,7 +112,6 @@ impl CubicSpline {
                 up[j] = h1;
                 rhs[j] = 6.0 * ((y[i + 1] - y[i]) / h1 - (y[i] - y[i - 1]) / h0);
             }
-            // forward elimination (lower entry of row j is h_{j} = up[j-1])
             for j in 1..k {
                 let w = up[j - 1] / diag[j - 1];
                 diag[j] -= w * up[j - 1];
@@ -99,7 +122,19 @@ impl CubicSpline {
                 m[j + 1] = (rhs[j] - up[j] * m[j + 2]) / diag[j];
             }
         }
-        Ok(Self::from_values_and_second_derivatives(x, y, &m))
+        self.set_from_values_and_second_derivatives(x, y, m);
+        Ok(())
+    }
+
+    /// A spline without knots (to be filled by [`Self::interpolate_into`]).
+    fn empty() -> Self {
+        Self {
+            x: Vec::new(),
+            coef: Vec::new(),
+            uniform: false,
+            x0: 0.0,
+            inv_h: 0.0,
+        }
     }
 
     /// Reinsch smoothing spline (see the module doc) with smoothing parameter `lambda >= 0`
@@ -199,8 +234,15 @@ impl CubicSpline {
     }
 
     fn from_values_and_second_derivatives(x: &[f64], y: &[f64], m: &[f64]) -> Self {
+        let mut s = Self::empty();
+        s.set_from_values_and_second_derivatives(x, y, m);
+        s
+    }
+
+    fn set_from_values_and_second_derivatives(&mut self, x: &[f64], y: &[f64], m: &[f64]) {
         let n = x.len();
-        let mut coef = Vec::with_capacity(4 * (n - 1));
+        let coef = &mut self.coef;
+        coef.clear();
         for i in 0..n - 1 {
             let h = x[i + 1] - x[i];
             let a = y[i];
@@ -215,13 +257,11 @@ impl CubicSpline {
             .iter()
             .enumerate()
             .all(|(i, &xi)| ((x[0] + i as f64 * h) - xi).abs() <= 1e-9 * span.abs().max(1e-300));
-        Self {
-            x: x.to_vec(),
-            coef,
-            uniform,
-            x0: x[0],
-            inv_h: 1.0 / h,
-        }
+        self.x.clear();
+        self.x.extend_from_slice(x);
+        self.uniform = uniform;
+        self.x0 = x[0];
+        self.inv_h = 1.0 / h;
     }
 
     /// Knots.

@@ -50,17 +50,24 @@ fn box_weight(j: isize, half_cells: f64) -> f64 {
 /// Weights `w_0 .. w_m` (offset 0 to m; symmetric) of the moving average of width `window` on
 /// spacing `h`. A window narrower than one cell gives the identity (`[1]`).
 pub fn moving_average_weights(window: f64, h: f64) -> Vec<f64> {
+    let mut w = Vec::new();
+    moving_average_weights_into(window, h, &mut w);
+    w
+}
+
+/// [`moving_average_weights`] into `w` (its storage reused).
+fn moving_average_weights_into(window: f64, h: f64, w: &mut Vec<f64>) {
     let half_cells = if window.is_finite() && window > 0.0 && h > 0.0 {
         (0.5 * window / h).max(0.5)
     } else {
         0.5
     };
     let m = (half_cells + 0.5).ceil() as isize;
-    let mut w: Vec<f64> = (0..=m).map(|j| box_weight(j, half_cells)).collect();
+    w.clear();
+    w.extend((0..=m).map(|j| box_weight(j, half_cells)));
     while w.len() > 1 && *w.last().unwrap_or(&1.0) == 0.0 {
         w.pop();
     }
-    w
 }
 
 /// Discrete transfer function of the interior moving average with weights `w` (from
@@ -79,12 +86,25 @@ pub fn moving_average_transfer(w: &[f64], k: f64, h: f64) -> f64 {
 /// Area-preserving moving average of `y` (uniform spacing `h`, box width `window`) into `out`
 /// (same length; resized). See the module doc for the boundary treatment.
 pub fn moving_average(y: &[f64], h: f64, window: f64, out: &mut Vec<f64>) {
+    moving_average_with(y, h, window, out, &mut Vec::new());
+}
+
+/// [`moving_average`] with the weights' storage `weights` kept by the caller (no allocation
+/// once `out` and `weights` have grown).
+pub fn moving_average_with(
+    y: &[f64],
+    h: f64,
+    window: f64,
+    out: &mut Vec<f64>,
+    weights: &mut Vec<f64>,
+) {
     let n = y.len();
     out.clear();
     if n == 0 {
         return;
     }
-    let w = moving_average_weights(window, h);
+    moving_average_weights_into(window, h, weights);
+    let w = &weights[..];
     let m = w.len() as isize - 1;
     let norm: f64 = w[0] + 2.0 * w[1..].iter().sum::<f64>();
     let period = 2 * n as isize;
@@ -143,6 +163,29 @@ pub fn smoothing_spline(
     lambda: f64,
     out: &mut Vec<f64>,
 ) -> Result<(), String> {
+    smoothing_spline_with(x, y, w, lambda, out, &mut SmoothingWork::default())
+}
+
+/// Work vectors of [`smoothing_spline_with`] (kept by the caller and reused).
+#[derive(Debug, Clone, Default)]
+pub struct SmoothingWork {
+    h: Vec<f64>,
+    inv_h: Vec<f64>,
+    band: Vec<[f64; 3]>,
+    rhs: Vec<f64>,
+    l: Vec<[f64; 3]>,
+}
+
+/// [`smoothing_spline`] with its work vectors kept by the caller: the same arithmetic (the
+/// same values bit for bit), no allocation once `out` and `work` have grown.
+pub fn smoothing_spline_with(
+    x: &[f64],
+    y: &[f64],
+    w: &[f64],
+    lambda: f64,
+    out: &mut Vec<f64>,
+    work: &mut SmoothingWork,
+) -> Result<(), String> {
     let n = x.len();
     if y.len() != n || w.len() != n {
         return Err(format!(
@@ -169,15 +212,26 @@ pub fn smoothing_spline(
         return Ok(());
     }
     let m = n - 2;
-    let h: Vec<f64> = x.windows(2).map(|p| p[1] - p[0]).collect();
+    let SmoothingWork {
+        h,
+        inv_h,
+        band,
+        rhs,
+        l,
+    } = work;
+    h.clear();
+    h.extend(x.windows(2).map(|p| p[1] - p[0]));
     // 1 / h once per interval (the closures below use exactly these quotients)
-    let inv_h: Vec<f64> = h.iter().map(|&hi| 1.0 / hi).collect();
+    inv_h.clear();
+    inv_h.extend(h.iter().map(|&hi| 1.0 / hi));
+    let (h, inv_h) = (&h[..], &inv_h[..]);
     // Q column a (interior node j = a + 1): rows j-1, j, j+1.
     let qm = |a: usize| inv_h[a];
     let qp = |a: usize| inv_h[a + 1];
     let q0 = |a: usize| -(inv_h[a] + inv_h[a + 1]);
     // Banded matrix A = R + lambda Q^T W^-1 Q, rows: [diag, first super, second super].
-    let mut band = vec![[0.0f64; 3]; m];
+    band.clear();
+    band.resize(m, [0.0f64; 3]);
     for a in 0..m {
         let j = a + 1;
         band[a][0] = (h[a] + h[a + 1]) / 3.0
@@ -193,11 +247,11 @@ pub fn smoothing_spline(
         }
     }
     // Right-hand side Q^T y.
-    let mut rhs: Vec<f64> = (0..m)
-        .map(|a| qm(a) * y[a] + q0(a) * y[a + 1] + qp(a) * y[a + 2])
-        .collect();
+    rhs.clear();
+    rhs.extend((0..m).map(|a| qm(a) * y[a] + q0(a) * y[a + 1] + qp(a) * y[a + 2]));
     // Banded Cholesky A = L L^T; l[i] = [L(i,i-2), L(i,i-1), L(i,i)].
-    let mut l = vec![[0.0f64; 3]; m];
+    l.clear();
+    l.resize(m, [0.0f64; 3]);
     for i in 0..m {
         let a_ii2 = if i >= 2 { band[i - 2][2] } else { 0.0 };
         let a_ii1 = if i >= 1 { band[i - 1][1] } else { 0.0 };

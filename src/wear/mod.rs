@@ -161,6 +161,33 @@ pub struct WearModel {
     /// Traction used in the wear index of a slipping cell (default
     /// [`CellTraction::IntervalMean`]).
     pub cell_traction: CellTraction,
+    /// Work vectors of the profile update (not state).
+    #[serde(skip)]
+    work: UpdateWork,
+}
+
+/// Work vectors of the per-revolution profile update, reused from update to update: once they
+/// have grown (the first update), an update allocates nothing. Not part of the model's state
+/// (every update overwrites them), so they compare equal and are not serialized.
+#[derive(Debug, Clone, Default)]
+struct UpdateWork {
+    weights: Vec<f64>,
+    filtered: Vec<f64>,
+    x: Vec<f64>,
+    w: Vec<f64>,
+    smooth: Vec<f64>,
+    smoothing: filter::SmoothingWork,
+    normal: update::NormalWork,
+    moved: Vec<f64>,
+    delta: Vec<f64>,
+    smooth_delta: Vec<f64>,
+    pw: Vec<f64>,
+}
+
+impl PartialEq for UpdateWork {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 impl WearModel {
@@ -234,6 +261,7 @@ impl WearModel {
             filter_window: window,
             smoothing_cutoff: SMOOTHING_CUTOFF_PER_WINDOW * window,
             cell_traction: CellTraction::default(),
+            work: UpdateWork::default(),
         }
     }
 
@@ -437,30 +465,50 @@ impl WearModel {
     /// The wear since the last update after the moving-average filter and the smoothing
     /// spline (cell means, m), as removed by [`WearModel::update_profile`].
     pub fn filtered_since_update(&self, wheel: usize) -> Result<Vec<f64>, String> {
+        let mut work = UpdateWork::default();
+        self.filter_since_update(wheel, &mut work)?;
+        Ok(work.smooth)
+    }
+
+    /// [`Self::filtered_since_update`] into `work.smooth` (the work vectors reused).
+    fn filter_since_update(&self, wheel: usize, work: &mut UpdateWork) -> Result<(), String> {
         let ww = self
             .wheels
             .get(wheel)
             .ok_or_else(|| format!("wear: wheel index {wheel} out of range"))?;
-        let mut filtered = Vec::new();
-        filter::moving_average(
+        let UpdateWork {
+            weights,
+            filtered,
+            x,
+            w,
+            smooth,
+            smoothing,
+            ..
+        } = work;
+        filter::moving_average_with(
             &ww.depth_since_update,
             self.ds,
             self.filter_window,
-            &mut filtered,
+            filtered,
+            weights,
         );
         let n = filtered.len();
+        smooth.clear();
         if self.smoothing_cutoff <= 0.0 || n < 3 {
-            return Ok(filtered);
+            smooth.extend_from_slice(filtered);
+            return Ok(());
         }
-        let x: Vec<f64> = (0..n).map(|k| self.fine_cell_centre(k)).collect();
-        let w = vec![self.ds; n];
-        let mut smooth = Vec::new();
-        filter::smoothing_spline(
-            &x,
-            &filtered,
-            &w,
+        x.clear();
+        x.extend((0..n).map(|k| self.fine_cell_centre(k)));
+        w.clear();
+        w.resize(n, self.ds);
+        filter::smoothing_spline_with(
+            x,
+            filtered,
+            w,
             filter::lambda_for_cutoff(self.smoothing_cutoff),
-            &mut smooth,
+            smooth,
+            smoothing,
         )?;
         // Remove negative undershoot, keeping the area.
         let before: f64 = smooth.iter().sum();
@@ -478,7 +526,7 @@ impl WearModel {
         } else if before <= 0.0 {
             smooth.iter_mut().for_each(|v| *v = 0.0);
         }
-        Ok(smooth)
+        Ok(())
     }
 
     /// Per-revolution update with error reporting; see [`WearModel::update_profile`]. On error
@@ -495,38 +543,64 @@ impl WearModel {
         s_out.extend_from_slice(s);
         r_out.clear();
         r_out.extend_from_slice(r);
-        let depth = self.filtered_since_update(wheel)?;
+        let mut work = std::mem::take(&mut self.work);
+        let result = self.update_with(wheel, s, r, r_out, &mut work);
+        self.work = work;
+        result
+    }
+
+    /// The update of [`Self::try_update_profile`] with the work vectors `work`.
+    fn update_with(
+        &mut self,
+        wheel: usize,
+        s: &[f64],
+        r: &[f64],
+        r_out: &mut Vec<f64>,
+        work: &mut UpdateWork,
+    ) -> Result<(), String> {
+        self.filter_since_update(wheel, work)?;
         let (s0, ds) = (self.s0, self.ds);
-        let mut moved = Vec::new();
-        update::remove_along_normal(
+        let UpdateWork {
+            smooth: depth,
+            normal,
+            moved,
+            delta,
+            smooth_delta,
+            pw,
+            smoothing,
+            ..
+        } = work;
+        update::remove_along_normal_with(
             s,
             r,
-            |si| Self::interp_cells(s0, ds, &depth, si),
-            &mut moved,
+            |si| Self::interp_cells(s0, ds, depth, si),
+            moved,
+            normal,
         )?;
-        let delta: Vec<f64> = moved.iter().zip(r).map(|(m, r)| m - r).collect();
+        delta.clear();
+        delta.extend(moved.iter().zip(r).map(|(m, r)| m - r));
         let n = s.len();
-        let mut smooth_delta = Vec::new();
-        if self.smoothing_cutoff > 0.0 && n >= 3 {
-            let w: Vec<f64> = (0..n)
-                .map(|i| {
-                    let lo = if i > 0 { s[i] - s[i - 1] } else { 0.0 };
-                    let hi = if i + 1 < n { s[i + 1] - s[i] } else { 0.0 };
-                    0.5 * (lo + hi)
-                })
-                .collect();
-            filter::smoothing_spline(
+        let change: &[f64] = if self.smoothing_cutoff > 0.0 && n >= 3 {
+            pw.clear();
+            pw.extend((0..n).map(|i| {
+                let lo = if i > 0 { s[i] - s[i - 1] } else { 0.0 };
+                let hi = if i + 1 < n { s[i + 1] - s[i] } else { 0.0 };
+                0.5 * (lo + hi)
+            }));
+            filter::smoothing_spline_with(
                 s,
-                &delta,
-                &w,
+                delta,
+                pw,
                 filter::lambda_for_cutoff(self.smoothing_cutoff),
-                &mut smooth_delta,
+                smooth_delta,
+                smoothing,
             )?;
+            smooth_delta
         } else {
-            smooth_delta = delta;
-        }
+            delta
+        };
         r_out.clear();
-        r_out.extend(r.iter().zip(&smooth_delta).map(|(r, d)| r + d));
+        r_out.extend(r.iter().zip(change).map(|(r, d)| r + d));
         let ww = &mut self.wheels[wheel];
         ww.depth_since_update.iter_mut().for_each(|v| *v = 0.0);
         ww.area_since_update = 0.0;
@@ -538,8 +612,8 @@ impl WearModel {
     /// (smoothing spline) the wear accumulated since the last update, remove it from the
     /// profile points `(s, r)` (lateral coordinate, radius) along the local normal, re-smooth
     /// the change, and write the new profile into `(s_out, r_out)` (same length as the input;
-    /// `s_out = s`). Resets the since-last-update accumulator. Allocates (called a few times a
-    /// second). Bad input (lengths differ, `s` not increasing, wheel out of range) leaves the
+    /// `s_out = s`). Resets the since-last-update accumulator. Allocates nothing once the
+    /// model's work vectors and the outputs have grown (the first update). Bad input (lengths differ, `s` not increasing, wheel out of range) leaves the
     /// profile unchanged and keeps the accumulator (see [`WearModel::try_update_profile`]).
     pub fn update_profile(
         &mut self,

@@ -29,6 +29,26 @@ pub fn remove_along_normal(
     depth_at: impl Fn(f64) -> f64,
     r_out: &mut Vec<f64>,
 ) -> Result<(), String> {
+    remove_along_normal_with(s, r, depth_at, r_out, &mut NormalWork::default())
+}
+
+/// Work vectors of [`remove_along_normal_with`] (kept by the caller and reused).
+#[derive(Debug, Clone, Default)]
+pub struct NormalWork {
+    sd: Vec<f64>,
+    rd: Vec<f64>,
+    radial: Vec<f64>,
+}
+
+/// [`remove_along_normal`] with its work vectors kept by the caller: the same values bit for
+/// bit, no allocation once `r_out` and `work` have grown.
+pub fn remove_along_normal_with(
+    s: &[f64],
+    r: &[f64],
+    depth_at: impl Fn(f64) -> f64,
+    r_out: &mut Vec<f64>,
+    work: &mut NormalWork,
+) -> Result<(), String> {
     let n = s.len();
     if r.len() != n {
         return Err(format!(
@@ -43,9 +63,10 @@ pub fn remove_along_normal(
     if !s.windows(2).all(|p| p[1] > p[0]) {
         return Err("remove_along_normal: s must be strictly increasing".to_string());
     }
-    let mut sd = Vec::with_capacity(n);
-    let mut rd = Vec::with_capacity(n);
-    let mut radial = Vec::with_capacity(n);
+    let NormalWork { sd, rd, radial } = work;
+    for v in [&mut *sd, &mut *rd, &mut *radial] {
+        v.clear();
+    }
     for i in 0..n {
         let (i0, i1) = if i == 0 {
             (0, 1)
@@ -73,7 +94,7 @@ pub fn remove_along_normal(
     if !sd.windows(2).all(|p| p[1] > p[0]) {
         // Depth too large for the point spacing: fall back to the radial equivalent
         // r - d sqrt(1 + r'^2), identical to first order in d (exact on a cone).
-        r_out.extend_from_slice(&radial);
+        r_out.extend_from_slice(radial);
         return Ok(());
     }
     r_out.reserve(n);
