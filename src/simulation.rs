@@ -2,9 +2,11 @@
 //! layer wraps and that tests use directly.
 //!
 //! # The coupled step (every internal step h, `docs/solver.md`)
-//! 1. Zhai prediction of every vehicle DOF and damper state to t(n+1) ([`crate::zhai`]); the
-//!    track predicts its own state ([`Track::predict`]; the flexible track integrates the linear
-//!    rail modes exactly per mode, see `track::flexible`).
+//! 1. Zhai prediction of every vehicle DOF and damper state to t(n+1) ([`crate::zhai`]), with
+//!    the implicit coupling each wheelset's longitudinal, lateral, roll, spin and yaw velocities
+//!    with their creep damping of t(n) taken implicitly ([`crate::zhai::damp_implicitly`],
+//!    `coupling::creep_damping`); the track predicts its own state ([`Track::predict`]; the
+//!    flexible track integrates the linear rail modes exactly per mode, see `track::flexible`).
 //! 2. The wheel/rail coupling ([`crate::coupling`]): per wheel the rail pose, the contact
 //!    search, the normal forces (explicitly from the searched penetration, or implicitly with
 //!    the rails' point compliance of the step), creepages, FASTSIM and the online wear
