@@ -19,8 +19,10 @@
 //!
 //! # Communication steps
 //! `do_step(H)` runs `n = ceil(H / h)` equal sub-steps of `H / n` (each at most `h`). When that
-//! sub-step differs from the one in force (relative difference above 1e-12), the two-step method
-//! restarts: the first step after the change uses psi = phi = 0 (no A(n-1) at the new step size).
+//! sub-step differs from the one in force (relative difference above
+//! [`step_change_tolerance`]: 1e-12, or the rounding of an importer's `t_next - t`), the
+//! two-step method restarts: the first step after the change uses psi = phi = 0 (no A(n-1) at
+//! the new step size).
 //! The state at a communication point therefore depends on the importer's split only through
 //! this rule. Time is `t_base + (steps - steps_base) * h`, never accumulated.
 //!
@@ -243,6 +245,20 @@ pub struct Simulation {
 
 const DOF_NAMES: [&str; 6] = ["x", "y", "z", "roll", "pitch/spin", "yaw"];
 
+/// Relative tolerance of `do_step`'s split of a communication step `dt` at the time `t`: a
+/// ratio `dt / h` within it of an integer counts as that integer, and a sub-step within it of
+/// the one in force keeps that one (no restart). 1e-12, or the rounding of an importer's
+/// `t_next - t` near `t` (64 ulp of `|t| + dt`, relative to `dt`: 9e-10 at 65 s with 1 ms
+/// steps), whichever is larger. An importer that computes each step as the difference of two
+/// communication points (`(k + 1) H - k H`) passes steps that differ from `H` by a few ulp of
+/// the time; with 1e-12 alone such a 1 ms step was split into 6 internal steps instead of 5
+/// now and then (about one step in ten at 12 s), each time restarting the two-step method, and
+/// the restarts (explicit Euler in the velocities) grew a motor's pitch oscillation until the
+/// default case failed at 11.88 s.
+pub fn step_change_tolerance(t: f64, dt: f64) -> f64 {
+    1e-12f64.max(64.0 * f64::EPSILON * (t.abs() + dt.abs()) / dt.abs())
+}
+
 /// Human-readable name of DOF `i` for error messages.
 pub fn dof_name(i: usize) -> String {
     let (body, k) = match i {
@@ -448,9 +464,12 @@ impl Simulation {
             )));
         }
         let h_nom = self.params.internal_step();
-        let n = (dt / h_nom * (1.0 - 1e-12)).ceil().max(1.0) as u64;
+        // a ratio within the rounding tolerance of an integer counts as that integer, and a
+        // sub-step within it of the one in force keeps that one
+        let tol = step_change_tolerance(self.time(), dt);
+        let n = (dt / h_nom * (1.0 - tol)).ceil().max(1.0) as u64;
         let h = dt / n as f64;
-        if ((h - self.h) / self.h).abs() > 1e-12 {
+        if ((h - self.h) / self.h).abs() > tol {
             self.t_base = self.time();
             self.steps_base = self.steps;
             self.h = h;

@@ -525,3 +525,40 @@ fn wheel_revolutions_complete_at_staggered_phases() {
         );
     }
 }
+
+/// An importer that computes each communication step as the difference of two communication
+/// points, `(k + 1) H - k H`, passes steps that differ from `H` by a few ulp of the time. With
+/// the former rule (a tolerance of 1e-12) such a 1 ms step was split into 6 internal steps
+/// instead of 5 now and then from 8 s on, each time restarting the two-step method (the default
+/// case failed at 11.88 s). Now the run is bit for bit the run with constant 1 ms steps (no
+/// restart, the same split), here over 8.6 s.
+#[test]
+fn rounded_communication_steps_do_not_restart_the_integration() {
+    let n = 8600u64;
+    let exact = std::thread::spawn(move || {
+        let mut sim = Simulation::new(Params::default(), &resources()).unwrap();
+        for _ in 0..n {
+            sim.do_step(1e-3).unwrap();
+        }
+        let (x, v) = sim.dofs();
+        (x.to_vec(), v.to_vec(), sim.time())
+    });
+    let mut sim = Simulation::new(Params::default(), &resources()).unwrap();
+    let h_nom = sim.params().internal_step();
+    let mut split_apart = 0;
+    for k in 0..n {
+        let h = (k + 1) as f64 * 1e-3 - k as f64 * 1e-3;
+        // the former rule's split of this step
+        split_apart += usize::from((h / h_nom * (1.0 - 1e-12)).ceil() != (1e-3 / h_nom).round());
+        sim.do_step(h).unwrap();
+    }
+    assert!(
+        split_apart > 50,
+        "{split_apart} steps the former rule split apart"
+    );
+    let (x, v, t) = exact.join().unwrap();
+    let bits = |s: &[f64]| s.iter().map(|a| a.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(sim.dofs().0), bits(&x));
+    assert_eq!(bits(sim.dofs().1), bits(&v));
+    assert_eq!(sim.time().to_bits(), t.to_bits());
+}

@@ -177,10 +177,12 @@ pub fn unpack(fmu: &Path, dir: &Path) -> Result<(), String> {
     Ok(())
 }
 
-/// `file://` URI of a local path (percent-encoded), as fmi2Instantiate expects.
+/// `file://` URI of a local path (percent-encoded), as fmi2Instantiate expects. A relative
+/// path is made absolute first: `file://results/...` would name the host `results`.
 pub fn file_uri(p: &Path) -> String {
+    let abs = std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
     let mut s = String::from("file://");
-    for b in p.to_string_lossy().bytes() {
+    for b in abs.to_string_lossy().bytes() {
         if b.is_ascii_alphanumeric() || b"/-_.~".contains(&b) {
             s.push(b as char);
         } else {

@@ -405,6 +405,12 @@ mod tests {
         assert_eq!(uri, "file:///tmp/a%20b/c%25d/r%C3%A9s");
         let back = locotrackwear::fmi2::parse_resource_uri(&uri).unwrap();
         assert_eq!(back, p);
+        // a relative path (`make run`'s `--out-dir results/default_run`) becomes absolute, not
+        // a host name
+        let rel = Path::new("results/x");
+        let uri = capi::file_uri(rel);
+        let back = locotrackwear::fmi2::parse_resource_uri(&uri).unwrap();
+        assert_eq!(back, std::env::current_dir().unwrap().join(rel));
     }
 
     /// The archive carries `documentation/index.html` (the generated page, with the variable
