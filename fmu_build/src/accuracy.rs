@@ -410,20 +410,18 @@ fn run_options(
     while i < args.len() {
         match args[i].as_str() {
             "--comm-step" => {
-                comm = value(i)?.parse().map_err(|e| format!("--comm-step: {e}"))?;
+                comm = crate::parsed_value(args, i)?;
                 if !(comm > 0.0 && comm <= 0.1) {
                     return Err(format!("--comm-step: {comm} is not in (0, 0.1] s"));
                 }
                 i += 1;
             }
             "--step" => {
-                p.solver.step = value(i)?.parse().map_err(|e| format!("--step: {e}"))?;
+                p.solver.step = crate::parsed_value(args, i)?;
                 i += 1;
             }
             "--wear-sample-interval" => {
-                p.wear.sample_interval = value(i)?
-                    .parse()
-                    .map_err(|e| format!("--wear-sample-interval: {e}"))?;
+                p.wear.sample_interval = crate::parsed_value(args, i)?;
                 i += 1;
             }
             "--coupling" => {
@@ -432,23 +430,15 @@ fn run_options(
                 i += 1;
             }
             "--stop-time" => {
-                stop = Some(
-                    value(i)?
-                        .parse::<f64>()
-                        .map_err(|e| format!("--stop-time: {e}"))?,
-                );
+                stop = Some(crate::parsed_value(args, i)?);
                 i += 1;
             }
             "--length-scale" => {
-                scale = value(i)?
-                    .parse()
-                    .map_err(|e| format!("--length-scale: {e}"))?;
+                scale = crate::parsed_value(args, i)?;
                 i += 1;
             }
             "--mileage-factor" => {
-                p.wear.mileage_factor = value(i)?
-                    .parse()
-                    .map_err(|e| format!("--mileage-factor: {e}"))?;
+                p.wear.mileage_factor = crate::parsed_value(args, i)?;
                 i += 1;
             }
             "--out" => {
@@ -543,9 +533,7 @@ fn rerun(args: &[String], resources: &Path) -> Result<(), String> {
     let mut i = 0;
     while i < args.len() {
         if args[i] == "--jobs" {
-            jobs = crate::option_value(args, i)?
-                .parse()
-                .map_err(|e| format!("--jobs: {e}"))?;
+            jobs = crate::parsed_value(args, i)?;
             i += 2;
             continue;
         }

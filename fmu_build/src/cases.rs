@@ -428,9 +428,7 @@ pub fn cases(args: &[String], resources: &Path) -> Result<(), String> {
                 i += 1;
             }
             "--length-scale" => {
-                scale = value(i)?
-                    .parse()
-                    .map_err(|e| format!("--length-scale: {e}"))?;
+                scale = crate::parsed_value(args, i)?;
                 i += 1;
             }
             "--out" => {
@@ -438,7 +436,7 @@ pub fn cases(args: &[String], resources: &Path) -> Result<(), String> {
                 i += 1;
             }
             "--jobs" => {
-                jobs = value(i)?.parse().map_err(|e| format!("--jobs: {e}"))?;
+                jobs = crate::parsed_value(args, i)?;
                 if jobs == 0 {
                     return Err("cases: --jobs must be >= 1".into());
                 }
@@ -449,9 +447,7 @@ pub fn cases(args: &[String], resources: &Path) -> Result<(), String> {
                 i += 1;
             }
             "--progress-every" => {
-                progress_every = value(i)?
-                    .parse()
-                    .map_err(|e| format!("--progress-every: {e}"))?;
+                progress_every = crate::parsed_value(args, i)?;
                 if !(progress_every.is_finite() && progress_every > 0.0) {
                     return Err("cases: --progress-every must be > 0".into());
                 }

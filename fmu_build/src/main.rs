@@ -315,6 +315,17 @@ pub(crate) fn option_value(args: &[String], i: usize) -> Result<&String, String>
         .ok_or_else(|| format!("{} needs a value", args[i]))
 }
 
+/// The value after option `args[i]`, parsed (`"--step: invalid float literal"` on an error).
+pub(crate) fn parsed_value<T>(args: &[String], i: usize) -> Result<T, String>
+where
+    T: std::str::FromStr,
+    T::Err: std::fmt::Display,
+{
+    option_value(args, i)?
+        .parse()
+        .map_err(|e| format!("{}: {e}", args[i]))
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let r = match args.first().map(String::as_str) {

@@ -23,13 +23,11 @@ pub fn study(args: &[String], resources: &Path) -> Result<(), String> {
     while i < args.len() {
         match args[i].as_str() {
             "--stop-time" => {
-                stop = value(i)?.parse().map_err(|e| format!("--stop-time: {e}"))?;
+                stop = crate::parsed_value(args, i)?;
                 i += 1;
             }
             "--mileage-factor" => {
-                p.wear.mileage_factor = value(i)?
-                    .parse()
-                    .map_err(|e| format!("--mileage-factor: {e}"))?;
+                p.wear.mileage_factor = crate::parsed_value(args, i)?;
                 i += 1;
             }
             "--out" => {
