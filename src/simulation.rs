@@ -231,11 +231,10 @@ pub struct Simulation {
     /// is read: [`Self::refresh_indicators`]).
     radii: Vec<f64>,
     radii_stale: [bool; NWHEEL],
-    /// The wheelsets' creep-damped velocities ([`DAMPED_DOFS`]) of t_{n-1} and the damping
-    /// matrices of their creep forces at t_n (`coupling::creep_damping` of both wheels), for
-    /// the implicit creep damping step of the implicit coupling (`zhai::damp_implicitly`).
+    /// The wheelsets' creep-damped velocities ([`DAMPED_DOFS`]) of t_{n-1}, for the implicit
+    /// creep damping step of the implicit coupling (`zhai::damp_implicitly`; the damping
+    /// matrices of t_n are the wheels' contacts' `creep_damping`).
     damped_prev: [[f64; 5]; 4],
-    creep_damping: [[[f64; 5]; 5]; 4],
     outputs: Outputs,
     #[serde(skip)]
     timing: Option<StepTimings>,
@@ -413,7 +412,6 @@ impl Simulation {
             radii: vec![f64::NAN; NWHEEL * CONICITY_POINTS],
             radii_stale: [true; NWHEEL],
             damped_prev: [[0.0; 5]; 4],
-            creep_damping: [[[0.0; 5]; 5]; 4],
             outputs,
             timing: None,
             warnings,
@@ -646,14 +644,11 @@ impl Simulation {
             let phi = if first { 0.0 } else { zp.phi };
             let vp = &self.params.vehicle;
             let mass = [vp.m_w, vp.m_w, vp.i_wx, vp.i_wy, vp.i_wz];
-            let blocks = damped_now
-                .iter()
-                .zip(&self.damped_prev)
-                .zip(&self.creep_damping);
-            for (w, ((now, prev), d)) in blocks.enumerate() {
+            for (w, (now, prev)) in damped_now.iter().zip(&self.damped_prev).enumerate() {
+                let d = self.creep_damping(w);
                 let base = dof::wheelset(w);
                 let mut v = DAMPED_DOFS.map(|off| self.v[base + off]);
-                zhai::damp_implicitly(&mut v, now, prev, &mass, d, h, phi);
+                zhai::damp_implicitly(&mut v, now, prev, &mass, &d, h, phi);
                 for (off, vi) in DAMPED_DOFS.iter().zip(v) {
                     self.v[base + off] = vi;
                 }
@@ -676,7 +671,6 @@ impl Simulation {
         std::mem::swap(&mut self.a, &mut self.a_prev);
         std::mem::swap(&mut self.l2_rate, &mut self.l2_rate_prev);
         self.vehicle_accelerations(&loads);
-        self.update_creep_damping();
         if let (Some(t0), Some(t1), Some(t2), Some(t3), Some(tm)) =
             (t0, t1, t2, t3, self.timing.as_mut())
         {
@@ -843,28 +837,17 @@ impl Simulation {
         self.vehicle_accelerations(&loads);
         self.a_prev.copy_from_slice(&self.a);
         self.l2_rate_prev.copy_from_slice(&self.l2_rate);
-        self.update_creep_damping();
         self.damped_prev = self.damped_velocities();
         self.first = true;
         Ok(())
     }
 
-    /// The wheelsets' creep damping matrices of the current contacts (`creep_damping`).
-    fn update_creep_damping(&mut self) {
-        for w in 0..4 {
-            let (l, r) = (
-                &self
-                    .wheel_rail
-                    .wheel(wheel_index(w, Side::Left))
-                    .creep_damping,
-                &self
-                    .wheel_rail
-                    .wheel(wheel_index(w, Side::Right))
-                    .creep_damping,
-            );
-            self.creep_damping[w] =
-                std::array::from_fn(|i| std::array::from_fn(|j| l[i][j] + r[i][j]));
-        }
+    /// Wheelset `w`'s creep damping matrix: the sum of its wheels' (the contacts of the last
+    /// evaluation).
+    fn creep_damping(&self, w: usize) -> [[f64; 5]; 5] {
+        let d = |side| &self.wheel_rail.wheel(wheel_index(w, side)).creep_damping;
+        let (l, r) = (d(Side::Left), d(Side::Right));
+        std::array::from_fn(|i| std::array::from_fn(|j| l[i][j] + r[i][j]))
     }
 
     /// The current velocities of the creep-damped wheelset DOFs ([`DAMPED_DOFS`]).
