@@ -851,3 +851,38 @@ fn update_profile_removes_the_accumulated_area_from_a_curved_profile() {
     // The total (output) depth is untouched by the update.
     assert!(m.max_depth(0) > 0.0);
 }
+
+/// `max_depth` (eight running maxima, read after every communication step) is the plain
+/// maximum over the fine grid bit for bit: the largest depth wherever it lies (also in the
+/// remainder after the last group of eight), NaN cells ignored, at least 0.
+#[test]
+fn max_depth_is_the_plain_maximum_over_the_fine_grid() {
+    let mut m = WearModel::new(&params(1e-4), (-0.06, 0.055), 1);
+    let n = m.wheels[0].depth_total.len();
+    assert!(
+        n % 8 != 0,
+        "the grid leaves a remainder after groups of eight"
+    );
+    let plain = |d: &[f64]| d.iter().fold(0.0, |a: f64, &v| a.max(v));
+    // a deterministic field of small depths, then the largest moved over every cell
+    let mut x = 0.3_f64;
+    for d in m.wheels[0].depth_total.iter_mut() {
+        x = (x * 3.9 * (1.0 - x)).clamp(1e-6, 1.0 - 1e-6);
+        *d = 1e-6 * x;
+    }
+    m.wheels[0].depth_total[n / 3] = f64::NAN;
+    for k in (0..n).step_by(7).chain(n - 3..n) {
+        let keep = m.wheels[0].depth_total[k];
+        m.wheels[0].depth_total[k] = 5e-6;
+        let d = &m.wheels[0].depth_total;
+        assert_eq!(
+            m.max_depth(0).to_bits(),
+            plain(d).to_bits(),
+            "max at cell {k}"
+        );
+        assert_eq!(m.max_depth(0), 5e-6);
+        m.wheels[0].depth_total[k] = keep;
+    }
+    m.wheels[0].depth_total.iter_mut().for_each(|d| *d = -1e-9);
+    assert_eq!(m.max_depth(0), 0.0, "never below 0");
+}

@@ -651,10 +651,20 @@ impl WearModel {
         self.wheels.get(wheel).map_or(0.0, |w| w.area_total)
     }
 
-    /// Maximum accumulated wear depth (m) over the fine grid.
+    /// Maximum accumulated wear depth (m) over the fine grid (at least 0; NaN cells are
+    /// ignored). Eight running maxima, so that the loop vectorises (read after every
+    /// communication step); the maximum is exact, so the order does not change it.
     pub fn max_depth(&self, wheel: usize) -> f64 {
         self.wheels.get(wheel).map_or(0.0, |w| {
-            w.depth_total.iter().fold(0.0, |m: f64, &v| m.max(v))
+            let mut m = [0.0f64; 8];
+            let chunks = w.depth_total.chunks_exact(8);
+            let rest = chunks.remainder();
+            for c in chunks {
+                for (mi, &v) in m.iter_mut().zip(c) {
+                    *mi = mi.max(v);
+                }
+            }
+            rest.iter().chain(&m).fold(0.0, |a: f64, &v| a.max(v))
         })
     }
 
