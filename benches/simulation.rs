@@ -9,7 +9,7 @@
 //! at 1e-4 s), both side by side with the explicit coupling at 2.5e-5 s (wear
 //! sampled every step: the default of session 5) and with the lobe search with Zhai's law at
 //! 5e-5 s (the default of session 6) measured in the same run (speed-up ratios), the default
-//! wear sampling (1 ms) against every-step sampling, the time per internal step split into
+//! wear sampling (5 ms) against every-step and 1 ms sampling (the default before session 16), the time per internal step split into
 //! contact search, FASTSIM + wear, the implicit coupling solve, track and vehicle, and how the
 //! cost per step grows with the number of rail modes, the window length, the normal law (the
 //! zones with strip collocation among them, which also runs at the model's settings) and
@@ -211,6 +211,17 @@ fn main() {
     p.wear.sample_interval = 0.0;
     let every = run("flexible, wear sampled every step (interval 0)", p, seconds);
     let mut p = base.clone();
+    p.wear.sample_interval = 1e-3;
+    let (flex_ms, rigid_ms) = run_flexible_and_rigid(
+        [
+            "flexible, wear sampled every 1 ms (the default before session 16)",
+            "rigid track, wear sampled every 1 ms (the default before session 16)",
+        ],
+        p,
+        seconds,
+        true,
+    );
+    let mut p = base.clone();
     p.solver.coupling = COUPLING_EXPLICIT;
     p.solver.step = EXPLICIT_CONVERGED_STEP;
     p.wear.sample_interval = 0.0; // the old default sampled the wear every step
@@ -246,10 +257,14 @@ fn main() {
     );
     println!(
         "ratios to default: rigid {:.2}x faster, wear off {:.2}x faster; the default wear sampling \
-         (1 ms) is {:.2}x faster than sampling every step",
+         ({} ms) is {:.2}x faster than sampling every step, and than sampling every 1 ms: \
+         flexible {:.2}x, rigid {:.2}x",
         rigid_def.rtf / def.rtf,
         nowear.rtf / def.rtf,
-        def.rtf / every.rtf
+        1e3 * base.wear.sample_interval,
+        def.rtf / every.rtf,
+        def.rtf / flex_ms.rtf,
+        rigid_def.rtf / rigid_ms.rtf
     );
     // the defaults before the Kik-Piotrowski zones: the paper's lobe search with Zhai's law,
     // which needs h = 5e-5 s on flexible track

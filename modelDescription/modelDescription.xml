@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{29da1094-57e0-e54e-f405-e8ad19a5b77c}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" author="LocoTrackWear developers" version="0.1.0" copyright="Copyright 2026 LocoTrackWear developers" license="Apache-2.0" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LocoTrackWear" guid="{9d9fe647-a378-dcd4-d07e-471730948470}" description="Bo-Bo locomotive on flexible ballasted track with wheel/rail contact (FASTSIM) and online wheel wear" author="LocoTrackWear developers" version="0.1.0" copyright="Copyright 2026 LocoTrackWear developers" license="Apache-2.0" generationTool="locotrackwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LocoTrackWear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -5589,7 +5589,7 @@
     </ScalarVariable>
     <!-- index 1374 -->
     <ScalarVariable name="wear.sample_interval" valueReference="1373" description="Interval between wear samples (0 = every internal step); each sample is weighted by the time since the last" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="1.0" start="0.001"/>
+      <Real unit="s" min="0.0" max="1.0" start="0.005"/>
     </ScalarVariable>
     <!-- index 1375 -->
     <ScalarVariable name="wheelset[1].equivalent_conicity" valueReference="1374" description="Equivalent conicity (EN 15302, 3 mm amplitude) of the current wheel pair on the rails" causality="output" variability="continuous" initial="calculated">

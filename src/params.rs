@@ -516,7 +516,7 @@ impl Default for WearParams {
             filter_window: 0.002,
             mileage_factor: 1.0,
             fine_grid: 1e-4,
-            sample_interval: 1e-3,
+            sample_interval: 5e-3,
         }
     }
 }
