@@ -860,7 +860,7 @@ fn max_depth_is_the_plain_maximum_over_the_fine_grid() {
     let mut m = WearModel::new(&params(1e-4), (-0.06, 0.055), 1);
     let n = m.wheels[0].depth_total.len();
     assert!(
-        n % 8 != 0,
+        !n.is_multiple_of(8),
         "the grid leaves a remainder after groups of eight"
     );
     let plain = |d: &[f64]| d.iter().fold(0.0, |a: f64, &v| a.max(v));
