@@ -287,8 +287,7 @@ struct ZoneStrips {
     f: [f64; ZONE_STRIPS],
     l: [f64; ZONE_STRIPS],
     pen: [f64; ZONE_STRIPS],
-    angle: [f64; ZONE_STRIPS],
-    /// sine and cosine of `angle` (the strip's normal direction)
+    /// sine and cosine of the strip's track-frame angle (its normal direction)
     dir: [(f64, f64); ZONE_STRIPS],
     pts: [(f64, f64); ZONE_STRIPS],
     /// index of the zone's minimum whose basin the strip lies in
@@ -309,7 +308,8 @@ impl ZoneStrips {
     /// nearest strip sample on its left, or to the first strip).
     fn arc_of(&self, v: &Sample) -> f64 {
         let j = self.s.iter().rposition(|&s| s <= v.s).unwrap_or(0);
-        let d = (v.u - self.pts[j].0).hypot(v.zr - self.pts[j].1);
+        let (du, dz) = (v.u - self.pts[j].0, v.zr - self.pts[j].1);
+        let d = (du * du + dz * dz).sqrt();
         if v.s < self.s[j] {
             self.y[j] - d
         } else {
@@ -1926,13 +1926,15 @@ impl WheelRailGeometry {
             st.s[i] = si;
             st.pts[i] = (t.u, t.zr);
             st.pen[i] = -t.g;
-            st.angle[i] = (-t.zr1).atan() - fr.beta_m;
-            st.dir[i] = st.angle[i].sin_cos();
+            // the track-frame angle atan(-z_r') - beta_m, as its sine and cosine
+            let (t1, c1) = (-t.zr1, 1.0 / (1.0 + t.zr1 * t.zr1).sqrt());
+            st.dir[i] = (c1 * (t1 * fr.cb - fr.sb), c1 * (fr.cb + t1 * fr.sb));
             // A = 1 / (2 R_long), the wheel's rolling curvature cos(angle) / R
             st.curv[i] = 0.5 * st.dir[i].1 / t.big_r;
             if i > 0 {
                 let (pu, pz) = st.pts[i - 1];
-                st.y[i] = st.y[i - 1] + (t.u - pu).hypot(t.zr - pz);
+                let (du, dz) = (t.u - pu, t.zr - pz);
+                st.y[i] = st.y[i - 1] + (du * du + dz * dz).sqrt();
             }
         }
         // basins: the strips up to the shallowest strip between two minima belong to the

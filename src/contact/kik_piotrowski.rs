@@ -216,13 +216,13 @@ pub fn self_integral(l: f64, w: f64) -> f64 {
 
 /// `int_lo^hi strip_kernel(L, Y) dY`: one strip `[lo, hi]` of half-length `L`, the coordinates
 /// relative to the point where the displacement is taken. The strip holding that point is
-/// split there and integrated with its singular part exactly, its neighbours within three
-/// strip widths by 2-point Gauss, the others by the midpoint rule.
+/// split there, each part by [`self_integral`] (the singular part exactly), its neighbours
+/// within three strip widths by 2-point Gauss, the others by the midpoint rule.
 #[inline]
 pub fn strip_integral(l: f64, lo: f64, hi: f64) -> f64 {
     let (c, w) = (0.5 * (lo + hi), hi - lo);
     if lo < 0.0 && hi > 0.0 {
-        kernel_integral_from_zero(l, -lo) + kernel_integral_from_zero(l, hi)
+        self_integral(l, -lo) + self_integral(l, hi)
     } else if c.abs() > 3.0 * w {
         // far from the point the kernel is smooth over the strip: the midpoint rule
         w * strip_kernel(l, c)
