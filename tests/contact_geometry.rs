@@ -1236,3 +1236,47 @@ fn a_shallow_zone_next_to_a_deep_one_does_not_take_its_load() {
         );
     }
 }
+
+/// Between full searches each zone edge is followed from the last search's (a Newton step with
+/// that search's slope, else secant steps) instead of walked out from the minimum in scan steps
+/// and refined by the Illinois method: the same crossing within the walk's own tolerance
+/// (0.1 um), so the same contacts. The wheel moves 5 um per search from the tread over the
+/// flange-root transition (two-zone and merged poses); every contact's normal force is within
+/// 1e-5 of the wheel's load of the walked edges' (measured 1.1e-6; an edge at another crossing
+/// or a scan step off moves a zone's load by percent) and its point within 0.1 um (measured
+/// 0.04 um).
+#[test]
+fn followed_zone_edges_give_the_contacts_of_walked_edges() {
+    let (g, w) = default_geometry();
+    let rail = RailPose::default();
+    for side in Side::BOTH {
+        let sg = side.sigma();
+        let (mut memo, mut walked_memo) = (SearchMemo::default(), SearchMemo::default());
+        let (mut followed, mut walked) = (ContactSet::default(), ContactSet::default());
+        let (mut worst_n, mut worst_s, mut tracked) = (0.0f64, 0.0f64, 0);
+        for k in 0..=320 {
+            let ws = pose_below_touching(&g, &w, side, sg * (4.0e-3 + k as f64 * 5e-6));
+            let full = k == 0;
+            let a = g.search_tracked(side, &w, &ws, &rail, &mut followed, &mut memo, full);
+            walked_memo.forget_edges();
+            let b = g.search_tracked(side, &w, &ws, &rail, &mut walked, &mut walked_memo, full);
+            assert_eq!(a, b, "the same full searches");
+            tracked += usize::from(!a);
+            let (f, t) = (followed.as_slice(), walked.as_slice());
+            assert_eq!(f.len(), t.len(), "{side:?} at step {k}: contact count");
+            let load: f64 = t.iter().map(|c| c.semi_hertz.normal).sum();
+            for (x, y) in f.iter().zip(t) {
+                let (nx, ny) = (x.semi_hertz.normal, y.semi_hertz.normal);
+                worst_n = worst_n.max((nx - ny).abs() / load);
+                worst_s = worst_s.max((x.s_wheel - y.s_wheel).abs());
+            }
+        }
+        println!(
+            "{side:?}: {tracked} searches between full ones; largest difference of a contact's \
+             normal force {worst_n:.2e} of the wheel's load, of its point {worst_s:.2e} m"
+        );
+        assert!(tracked > 160, "{side:?}: {tracked} tracked searches");
+        assert!(worst_n < 1e-5, "{side:?}: normal force {worst_n:e}");
+        assert!(worst_s < 1e-7, "{side:?}: contact point {worst_s:e} m");
+    }
+}

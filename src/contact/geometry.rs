@@ -192,7 +192,23 @@ pub struct SearchMemo {
     /// Bit i: minimum i penetrated / the col before it penetrated, at the full search.
     pen_min: u16,
     pen_col: u16,
+    /// The zones' edges at the last search, where the searches in between start from.
+    edges: ZoneEdges,
 }
+
+/// Per minimum of a wheel's last search, the edges of the zones found there: the low edge of a
+/// zone at its first minimum (`[k][0]`), the high edge at its last (`[k][1]`), each as its
+/// wheel coordinate `s_w` (m) and the slope of the edge function there (1/m, a secant of its
+/// last bracket); NaN: none. A search between full searches starts each edge from these
+/// ([`WheelRailGeometry::zone_strips`]).
+pub type ZoneEdges = [[(f64, f64); 2]; MAX_CANDIDATES];
+
+/// No zone edges known.
+const NO_EDGES: ZoneEdges = [[(f64::NAN, f64::NAN); 2]; MAX_CANDIDATES];
+
+/// A zone edge started from the last search's is accepted after one Newton step with that
+/// search's slope when the step is at most this (m); else the secant method continues from it.
+const EDGE_NEWTON_ACCEPT: f64 = 1.0e-6;
 
 impl Default for SearchMemo {
     fn default() -> Self {
@@ -205,6 +221,7 @@ impl Default for SearchMemo {
             clear: 0.0,
             pen_min: 0,
             pen_col: 0,
+            edges: NO_EDGES,
         }
     }
 }
@@ -213,6 +230,12 @@ impl SearchMemo {
     /// The next search is a full one (after a profile update).
     pub fn invalidate(&mut self) {
         self.valid = false;
+    }
+
+    /// The next search finds its zones' edges by the walk from the minima, as a full search
+    /// does, instead of following the last search's (for tests).
+    pub fn forget_edges(&mut self) {
+        self.edges = NO_EDGES;
     }
 
     fn pose_of(ws: &WheelsetPose, rail: &RailPose) -> [f64; 7] {
@@ -1482,9 +1505,11 @@ impl WheelRailGeometry {
             memo.clear = clear;
             memo.pose = SearchMemo::pose_of(ws, rail);
             memo.valid = true;
+            memo.edges = NO_EDGES;
         }
         let cols = &memo.s_col[..n];
-        self.zone_contacts(side, &fr, wheel, &c[..n], cols, e_star, out, None);
+        let edges = Some(&mut memo.edges);
+        self.zone_contacts(side, &fr, wheel, &c[..n], cols, e_star, out, None, edges);
         !tracked
     }
 
@@ -1525,7 +1550,8 @@ impl WheelRailGeometry {
         let limits = self.search_limits(skip_above);
         let (n, _) = self.minima_with_cols(&fr, wheel, &mut c, &mut cols, limits);
         if let Some(e_star) = self.semi_hertz {
-            self.zone_contacts(side, &fr, wheel, &c[..n], &cols[..n], e_star, out, lobes);
+            let cols = &cols[..n];
+            self.zone_contacts(side, &fr, wheel, &c[..n], cols, e_star, out, lobes, None);
             return;
         }
         // lobes: the penetrating minima with their depth; every penetrating col between two
@@ -1583,6 +1609,7 @@ impl WheelRailGeometry {
         e_star: f64,
         out: &mut ContactSet,
         mut lobes: Option<&mut PressureLobes>,
+        mut edges: Option<&mut ZoneEdges>,
     ) {
         let eps = kik_piotrowski::EPSILON;
         // the contacts of all zones: (contact, normal force), the first `nf` set (`None`
@@ -1617,7 +1644,15 @@ impl WheelRailGeometry {
             let lo = if first > 0 { at(first) } else { None };
             let hi = at(first + m);
             let bounds = (lo.unwrap_or(wlo), hi.unwrap_or(whi));
-            let mut st = self.zone_strips(fr, wheel, zone, &floor[..m], bounds);
+            let last = first + m - 1;
+            let warm = match edges.as_deref() {
+                Some(e) => [e[first][0], e[last][1]],
+                None => NO_EDGES[0],
+            };
+            let (mut st, ends) = self.zone_strips(fr, wheel, zone, &floor[..m], bounds, warm);
+            if let Some(e) = edges.as_deref_mut() {
+                (e[first][0], e[last][1]) = (ends[0], ends[1]);
+            }
             // the depth of each basin: its minimum's, or a strip's where the search saw only
             // one of two minima
             for i in 0..ZONE_STRIPS {
@@ -1853,8 +1888,15 @@ impl WheelRailGeometry {
     /// `bounds` (the cols to the neighbouring minima, or the wheel profile's ends; a step
     /// that would pass a bound is cut at it), the crossing refined by the Illinois method to
     /// 0.1 um, then [`ZONE_STRIPS`] strips of equal `s_w` width between the two crossings.
-    /// The strip coordinate `y` is the arc length along the rail surface (chords between the
-    /// strip samples). No allocation.
+    /// An edge of the last search (`warm`, low and high; NaN: none) is instead followed from
+    /// there: one Newton step with that search's slope, not taken when below 0.1 um (the walk's
+    /// tolerance), accepted when it moves the edge by at most [`EDGE_NEWTON_ACCEPT`] (its error
+    /// is then that step times the slope's relative change), else secant steps to 0.1 um; the walk only where these leave the range between
+    /// the minimum and the bound. Beyond a zone's outermost minimum the penetration falls
+    /// monotonically (another rise above the floor would be a penetrating minimum of the zone),
+    /// so this is the crossing the walk finds. Returns the strips and the edges with their
+    /// slopes. The strip coordinate `y` is the arc length along the rail surface (chords
+    /// between the strip samples). No allocation.
     fn zone_strips(
         &self,
         fr: &Frame,
@@ -1862,12 +1904,45 @@ impl WheelRailGeometry {
         zone: &[(Sample, f64)],
         floor: &[f64],
         bounds: (f64, f64),
-    ) -> ZoneStrips {
+        warm: [(f64, f64); 2],
+    ) -> (ZoneStrips, [(f64, f64); 2]) {
         let (wlo, whi) = bounds;
         let d = self.scan_step;
-        let edge = |from: &Sample, floor: f64, dir: f64, limit: f64| {
-            // h(s) = penetration - floor, positive inside
+        let edge = |from: &Sample, floor: f64, dir: f64, limit: f64, warm: (f64, f64)| {
+            // h(s) = penetration - floor, positive inside, falling outwards
             let h = |s: f64| -self.sample_inline(fr, wheel, s).g - floor;
+            let within = |x: f64| (x - from.s) * dir > 0.0 && (x - limit) * dir < 0.0;
+            let (mut x0, slope) = warm;
+            if within(x0) && slope * dir < 0.0 {
+                let mut h0 = h(x0);
+                let step = h0 / slope;
+                if step.abs() < 1e-7 {
+                    // within the walk's own tolerance: the edge stays (at an unchanged pose
+                    // the search between full searches is the full search bit for bit)
+                    return (x0, slope);
+                }
+                let mut x1 = x0 - step;
+                if within(x1) && step.abs() <= EDGE_NEWTON_ACCEPT {
+                    return (x1, slope);
+                }
+                for _ in 0..8 {
+                    if !within(x1) {
+                        break;
+                    }
+                    let h1 = h(x1);
+                    let sl = (h1 - h0) / (x1 - x0);
+                    // h must fall outwards (NaN: not either)
+                    let falling = sl * dir < 0.0;
+                    if !falling {
+                        break;
+                    }
+                    let x2 = x1 - h1 / sl;
+                    if (x2 - x1).abs() < 1e-7 && within(x2) {
+                        return (x2, sl);
+                    }
+                    (x0, h0, x1) = (x1, h1, x2);
+                }
+            }
             let mut inside = (from.s, -from.g - floor);
             loop {
                 let mut next = inside.0 + dir * d;
@@ -1877,21 +1952,24 @@ impl WheelRailGeometry {
                 }
                 let hn = h(next);
                 if hn > 0.0 && last {
-                    return limit;
+                    return (limit, f64::NAN);
                 }
                 if hn <= 0.0 {
                     // Illinois between inside (h > 0) and next (h <= 0), until its step
-                    // is below 0.1 um
+                    // is below 0.1 um; the slope from its last two samples
                     let (mut a, mut b) = (inside, (next, hn));
+                    let (mut before, mut latest) = (inside, (next, hn));
+                    let slope = |p: (f64, f64), q: (f64, f64)| (q.1 - p.1) / (q.0 - p.0);
                     let mut side = 0i32;
                     let mut x_prev = f64::NAN;
                     for _ in 0..30 {
                         let x = a.0 - a.1 * (b.0 - a.0) / (b.1 - a.1);
                         if (x - x_prev).abs() < 1e-7 {
-                            return x;
+                            return (x, slope(before, latest));
                         }
                         x_prev = x;
                         let hx = h(x);
+                        (before, latest) = (latest, (x, hx));
                         if hx > 0.0 {
                             a = (x, hx);
                             if side == 1 {
@@ -1906,19 +1984,20 @@ impl WheelRailGeometry {
                             side = -1;
                         }
                     }
-                    return 0.5 * (a.0 + b.0);
+                    return (0.5 * (a.0 + b.0), slope(before, latest));
                 }
                 inside = (next, hn);
             }
         };
         let m = zone.len();
-        let a = edge(&zone[0].0, floor[0], -1.0, wlo);
-        let b = edge(&zone[m - 1].0, floor[m - 1], 1.0, whi);
+        let lo = edge(&zone[0].0, floor[0], -1.0, wlo, warm[0]);
+        let hi = edge(&zone[m - 1].0, floor[m - 1], 1.0, whi, warm[1]);
+        let (a, b) = (lo.0, hi.0);
         let mut st = ZoneStrips::default();
         const N: usize = ZONE_STRIPS;
         let ds = (b - a) / N as f64;
         if ds.is_nan() || ds <= 0.0 {
-            return st;
+            return (st, [lo, hi]);
         }
         for i in 0..N {
             let si = a + (i as f64 + 0.5) * ds;
@@ -1972,7 +2051,7 @@ impl WheelRailGeometry {
             st.h[i] = (st.y[i + 1] - st.y[i - 1]) * 0.5;
         }
         st.h[N - 1] = st.y[N - 1] - st.y[N - 2];
-        st
+        (st, [lo, hi])
     }
 
     /// Signed minimum normal gap (m) of one wheel, negative = penetration.
