@@ -97,7 +97,7 @@
 //! sampled on [`ZONE_STRIPS`] strips between the points where the outermost minima's
 //! penetration falls to their floors (walked out in scan steps, at most to the sampled col
 //! towards the next minimum, where the gap is open, so a zone never takes a neighbour's
-//! strips; Illinois to 0.1 um); a strip's virtual interpenetration
+//! strips; Illinois to 0.1 um; between full searches followed from the last search's edges); a strip's virtual interpenetration
 //! is `f = pen - floor` of its basin, its longitudinal half-length `L = sqrt(f / A)`,
 //! `A = cos(angle) / (2 R)`. A basin's depth is the larger of its minimum's and its deepest
 //! strip's (where the search saw one of two close minima). Its pressure amplitude
@@ -201,7 +201,7 @@ pub struct SearchMemo {
 /// wheel coordinate `s_w` (m) and the slope of the edge function there (1/m, a secant of its
 /// last bracket); NaN: none. A search between full searches starts each edge from these
 /// ([`WheelRailGeometry::zone_strips`]).
-pub type ZoneEdges = [[(f64, f64); 2]; MAX_CANDIDATES];
+type ZoneEdges = [[(f64, f64); 2]; MAX_CANDIDATES];
 
 /// No zone edges known.
 const NO_EDGES: ZoneEdges = [[(f64::NAN, f64::NAN); 2]; MAX_CANDIDATES];
@@ -1891,10 +1891,11 @@ impl WheelRailGeometry {
     /// An edge of the last search (`warm`, low and high; NaN: none) is instead followed from
     /// there: one Newton step with that search's slope, not taken when below 0.1 um (the walk's
     /// tolerance), accepted when it moves the edge by at most [`EDGE_NEWTON_ACCEPT`] (its error
-    /// is then that step times the slope's relative change), else secant steps to 0.1 um; the walk only where these leave the range between
-    /// the minimum and the bound. Beyond a zone's outermost minimum the penetration falls
-    /// monotonically (another rise above the floor would be a penetrating minimum of the zone),
-    /// so this is the crossing the walk finds. Returns the strips and the edges with their
+    /// is then that step times the slope's relative change), else secant steps to 0.1 um; the
+    /// walk only where these leave the range between the minimum and the bound. Beyond a
+    /// zone's outermost minimum the penetration falls monotonically (another rise above the
+    /// floor would be a penetrating minimum of the zone), so this is the crossing the walk
+    /// finds. Returns the strips and the edges with their
     /// slopes. The strip coordinate `y` is the arc length along the rail surface (chords
     /// between the strip samples). No allocation.
     fn zone_strips(
