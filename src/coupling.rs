@@ -1006,6 +1006,100 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 mod tests {
     use super::*;
 
+    /// The velocity-to-creepage rows of [`creep_damping`] (`u` for `xi_x`, `w` for `xi_y`, in
+    /// [`DAMPED_DOFS`] order) are the creepage kinematics' own: `V d xi / d v` of
+    /// `creepages_and_normal_velocity` (finite differences; exact, the creepages are linear in
+    /// the velocities) for the centred wheelset, on a tread and a flange contact of each
+    /// wheel, with the contact ahead of or behind the axle; with the wheelset rolled and yawed
+    /// by 2 mrad (the damping neglects the axle's tilt) within 0.5 % of the largest entry.
+    /// `D` is `k11 u u^T + k22 w w^T` with them (checked against FASTSIM's forces below).
+    #[test]
+    fn creep_damping_rows_are_the_creepage_kinematics() {
+        use crate::contact::creepage::creepages_and_normal_velocity;
+        use crate::track::RailKinematics;
+        let speed = 16.7;
+        let (a, b) = (6e-3, 4e-3);
+        let flex = (1.1e-11, 1.3e-11, 2.0e-11);
+        for (angle, cx, cy, cz, side) in [
+            (0.02, 0.0, 0.75, -0.46, Side::Left),
+            (1.05, 4e-3, 0.72, -0.48, Side::Left),
+            (-0.03, -3e-3, -0.75, -0.46, Side::Right),
+            (-0.95, 2e-3, -0.71, -0.47, Side::Right),
+        ] {
+            let sigma = side.sigma();
+            let cp = ContactPoint {
+                angle,
+                x: cx,
+                y: cy,
+                z: cz,
+                ..ContactPoint::default()
+            };
+            let (sd, cd) = angle.sin_cos();
+            let u = [1.0, 0.0, 0.0, cz, -cy];
+            let w = [
+                0.0,
+                cd,
+                sigma * cy * sd - cz * cd,
+                -sigma * cx * sd,
+                cx * cd,
+            ];
+            // D from the function at zero creepage (nothing saturates, s = 1):
+            // k11 u u^T + k22 w w^T with Kalker's linear coefficients over V
+            let c0 = Creepage::default();
+            let d = creep_damping((a, b), flex, (0.0, 0.0), &c0, &cp, sigma, speed);
+            let f11 = 8.0 * a * a * b / (3.0 * flex.0) / speed;
+            let f22 = 8.0 * a * a * b / (3.0 * flex.1) / speed;
+            for i in 0..5 {
+                for j in 0..5 {
+                    let e = f11 * u[i] * u[j] + f22 * w[i] * w[j];
+                    assert!((d[i][j] - e).abs() <= 1e-12 * (f11 + f22), "D[{i}][{j}]");
+                }
+            }
+            for (tilt, tol) in [(0.0, 1e-9), (2e-3, 5e-3)] {
+                let kin = WheelsetKinematics {
+                    pose: WheelsetPose {
+                        roll: tilt,
+                        yaw: tilt,
+                        ..WheelsetPose::default()
+                    },
+                    spin: speed / 0.625,
+                    speed,
+                    ..WheelsetKinematics::default()
+                };
+                let rail = RailKinematics::default();
+                let xi =
+                    |k: &WheelsetKinematics| creepages_and_normal_velocity(side, &cp, k, &rail).0;
+                let set = |k: &mut WheelsetKinematics, j: usize, dv: f64| match j {
+                    0 => k.vx += dv,
+                    1 => k.vy += dv,
+                    2 => k.roll_rate += dv,
+                    3 => k.spin += dv,
+                    _ => k.yaw_rate += dv,
+                };
+                for j in 0..5 {
+                    let dv = 1e-3;
+                    let (mut kp, mut km) = (kin, kin);
+                    set(&mut kp, j, dv);
+                    set(&mut km, j, -dv);
+                    let (p, m) = (xi(&kp), xi(&km));
+                    let dxx = speed * (p.xi_x - m.xi_x) / (2.0 * dv);
+                    let dxy = speed * (p.xi_y - m.xi_y) / (2.0 * dv);
+                    let scale = 1.0 + cy.abs();
+                    assert!(
+                        (dxx - u[j]).abs() <= tol * scale,
+                        "{side:?} angle {angle} tilt {tilt}: V dxi_x/dv[{j}] {dxx} against u {}",
+                        u[j]
+                    );
+                    assert!(
+                        (dxy - w[j]).abs() <= tol * scale,
+                        "{side:?} angle {angle} tilt {tilt}: V dxi_y/dv[{j}] {dxy} against w {}",
+                        w[j]
+                    );
+                }
+            }
+        }
+    }
+
     /// The creep damping matrix is FASTSIM's own derivative in the linear range: for small
     /// creepages, `-dQ_i / dv_j` by central differences of FASTSIM's forces (the creepages
     /// moved by `u_j dv / V`, `w_j dv / V`, the generalised forces `u F_x + w F_y`) matches
