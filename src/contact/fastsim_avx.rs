@@ -1,5 +1,6 @@
-//! The FASTSIM cell loop of [`super::fastsim`] on four strips per AVX vector
-//! (x86-64, chosen at run time where the processor has AVX).
+//! The FASTSIM cell loop of [`super::fastsim`] on four strips per AVX vector, and its
+//! single-precision force-only loop on eight (x86-64, chosen at run time where the processor
+//! has AVX).
 //!
 //! Every lane performs exactly the scalar loop's IEEE operations in the same order (no fused
 //! multiply-add, no reassociation), so the result is bit for bit the scalar one on every
@@ -8,7 +9,7 @@
 //! stick skips the square root and the divisions (`q` and a zero slip, exactly what the blend
 //! gives). The per-cell field is written through bounds-checked indexing.
 
-use super::fastsim::{Lanes, PatchConsts, PatchSolution};
+use super::fastsim::{Lanes, Lanes32, PatchConsts, PatchConsts32, PatchSolution};
 use std::arch::x86_64::*;
 
 /// The cell loop of strips `j0 .. j0 + L` (`L` = 4 or 8: one or two vectors of four strips,
@@ -125,6 +126,88 @@ pub(super) unsafe fn cells<const L: usize, const FIELD: bool>(
         }
         for l in 0..4 {
             sums[4 * v + l] = [buf[0][l], buf[1][l], buf[2][l], buf[3][l]];
+        }
+    }
+    sums
+}
+
+/// The force-only cell loop of [`super::fastsim`] in single precision on strips `0 .. L` of
+/// `lanes` (`L` = 8 or 16: one or two vectors of eight strips, interleaved): per strip
+/// `[sum p_x, sum p_y, sum (x p_y - y p_x), slipping cells]` (before the cell area), every lane
+/// the scalar single-precision loop's operations in the same order (bit for bit its result).
+///
+/// # Safety
+/// The processor must support AVX.
+#[target_feature(enable = "avx")]
+pub(super) unsafe fn cells_f32<const L: usize>(
+    nx: usize,
+    k: &PatchConsts32,
+    lanes: &Lanes32<L>,
+) -> [[f32; 4]; L] {
+    assert!(L == 8 || L == 16, "eight or sixteen strips");
+    let nv = L / 8;
+    let zero = _mm256_setzero_ps();
+    let mut aj = [zero; 2];
+    let mut dx = [zero; 2];
+    let mut ey = [zero; 2];
+    let mut y = [zero; 2];
+    let mut rate_x = [zero; 2];
+    for v in 0..nv {
+        aj[v] = _mm256_loadu_ps(lanes.aj[8 * v..].as_ptr());
+        dx[v] = _mm256_loadu_ps(lanes.dx[8 * v..].as_ptr());
+        ey[v] = _mm256_loadu_ps(lanes.ey[8 * v..].as_ptr());
+        y[v] = _mm256_loadu_ps(lanes.y[8 * v..].as_ptr());
+        rate_x[v] = _mm256_loadu_ps(lanes.rate_x[8 * v..].as_ptr());
+    }
+    let rate_y = _mm256_set1_ps(k.rate_y);
+    let spin_half = _mm256_set1_ps(k.spin_half);
+    let mu_pmax = _mm256_set1_ps(k.mu_pmax);
+    let inv_a2 = _mm256_set1_ps(k.inv_a2);
+    let one = _mm256_set1_ps(1.0);
+    let mut x = aj;
+    let mut px = [zero; 2];
+    let mut py = [zero; 2];
+    let (mut ax, mut ay, mut am, mut an) = ([zero; 2], [zero; 2], [zero; 2], [zero; 2]);
+    for i in 0..nx {
+        let fi = _mm256_set1_ps(i as f32 + 0.5);
+        for v in 0..nv {
+            let xn = _mm256_sub_ps(aj[v], _mm256_mul_ps(fi, dx[v]));
+            let h = _mm256_sub_ps(x[v], xn);
+            let qx = _mm256_sub_ps(px[v], _mm256_mul_ps(rate_x[v], h));
+            let ry = _mm256_add_ps(rate_y, _mm256_mul_ps(spin_half, _mm256_add_ps(x[v], xn)));
+            let qy = _mm256_sub_ps(py[v], _mm256_mul_ps(ry, h));
+            let bound = _mm256_mul_ps(
+                mu_pmax,
+                _mm256_sub_ps(ey[v], _mm256_mul_ps(_mm256_mul_ps(xn, xn), inv_a2)),
+            );
+            let t2 = _mm256_add_ps(_mm256_mul_ps(qx, qx), _mm256_mul_ps(qy, qy));
+            let slip = _mm256_cmp_ps::<_CMP_GT_OQ>(t2, _mm256_mul_ps(bound, bound));
+            let (tx, ty) = if _mm256_movemask_ps(slip) != 0 {
+                let f = _mm256_blendv_ps(one, _mm256_div_ps(bound, _mm256_sqrt_ps(t2)), slip);
+                (_mm256_mul_ps(qx, f), _mm256_mul_ps(qy, f))
+            } else {
+                (qx, qy)
+            };
+            an[v] = _mm256_add_ps(an[v], _mm256_and_ps(slip, one));
+            ax[v] = _mm256_add_ps(ax[v], tx);
+            ay[v] = _mm256_add_ps(ay[v], ty);
+            am[v] = _mm256_add_ps(
+                am[v],
+                _mm256_sub_ps(_mm256_mul_ps(xn, ty), _mm256_mul_ps(y[v], tx)),
+            );
+            px[v] = tx;
+            py[v] = ty;
+            x[v] = xn;
+        }
+    }
+    let mut sums = [[0.0f32; 4]; L];
+    let mut buf = [[0.0f32; 8]; 4];
+    for v in 0..nv {
+        for (acc, out) in [ax[v], ay[v], am[v], an[v]].into_iter().zip(buf.iter_mut()) {
+            _mm256_storeu_ps(out.as_mut_ptr(), acc);
+        }
+        for l in 0..8 {
+            sums[8 * v + l] = [buf[0][l], buf[1][l], buf[2][l], buf[3][l]];
         }
     }
     sums
