@@ -20,6 +20,9 @@
 //! search every step. Under each case: the wall time of its 1 ms communication steps (median, 99th
 //! percentile, maximum: the step in which the wheels' per-revolution profile updates fall), the
 //! deadline of a real-time co-simulation.
+//! The four headline cases (both defaults and the explicit coupling at 2.5e-5 s on both tracks)
+//! run first, interleaved in rounds of 0.05 s, so that their ratios survive a host whose speed
+//! changes within seconds; the others run one after another.
 //! Set `LTW_BENCH_SECONDS` to change the simulated time per case (default 1 s, after 0.2 s of
 //! running in).
 
@@ -114,6 +117,48 @@ fn run_flexible_and_rigid(
     (flexible, run_with(labels[1], p, seconds, simd))
 }
 
+/// The headline cases run interleaved: every case's simulation is built and run in first, then
+/// all of them advance in turn, `chunk` simulated seconds each, until each has run `seconds`.
+/// On a shared host whose speed changes within seconds this keeps the ratios between the cases
+/// (a slow spell slows all of them); prints each case's real-time factor and time per step.
+fn run_interleaved(cases: &[(&str, Params)], seconds: f64, chunk: f64) -> Vec<f64> {
+    let mut sims: Vec<Simulation> = cases
+        .iter()
+        .map(|(_, p)| {
+            let mut sim = Simulation::new(p.clone(), &resources()).expect("simulation builds");
+            for _ in 0..200 {
+                sim.do_step(1e-3).expect("run-in step");
+            }
+            sim.enable_timing(true);
+            sim
+        })
+        .collect();
+    let per_chunk = ((chunk / 1e-3).round() as usize).max(1);
+    let rounds = ((seconds / chunk).round() as usize).max(1);
+    let mut wall = vec![0.0; cases.len()];
+    for _ in 0..rounds {
+        for (sim, w) in sims.iter_mut().zip(wall.iter_mut()) {
+            let t0 = Instant::now();
+            for _ in 0..per_chunk {
+                sim.do_step(1e-3).expect("step");
+            }
+            *w += t0.elapsed().as_secs_f64();
+        }
+    }
+    let simulated = (rounds * per_chunk) as f64 * 1e-3;
+    let mut rtf = Vec::new();
+    for ((label, _), (sim, w)) in cases.iter().zip(sims.iter().zip(&wall)) {
+        let steps = sim.timings().expect("timing on").steps.max(1) as f64;
+        rtf.push(simulated / w);
+        println!(
+            "{label:<44} RTF {:7.2}  {:8.2} us/step (interleaved, {rounds} rounds of {chunk} s)",
+            simulated / w,
+            w / steps * 1e6
+        );
+    }
+    rtf
+}
+
 fn main() {
     let seconds: f64 = std::env::var("LTW_BENCH_SECONDS")
         .ok()
@@ -133,6 +178,41 @@ fn main() {
         }
         .internal_step()
     );
+    // the headline: the defaults of both tracks beside the explicit coupling at its converged
+    // step, interleaved in rounds of 0.05 s (the ratios the issue asks for, robust to a host
+    // whose speed changes); the cases below run one after another
+    {
+        let mut rigid = base.clone();
+        rigid.track.flexible = false;
+        let mut explicit = base.clone();
+        explicit.solver.coupling = COUPLING_EXPLICIT;
+        explicit.solver.step = EXPLICIT_CONVERGED_STEP;
+        let mut explicit_rigid = explicit.clone();
+        explicit_rigid.track.flexible = false;
+        let r = run_interleaved(
+            &[
+                ("default R300 flexible, wear on", base.clone()),
+                ("rigid track, wear on, default", rigid),
+                (
+                    "flexible, explicit, h = 2.5e-5 s (wear as the default)",
+                    explicit,
+                ),
+                (
+                    "rigid, explicit, h = 2.5e-5 s (wear as the default)",
+                    explicit_rigid,
+                ),
+            ],
+            seconds,
+            0.05,
+        );
+        println!(
+            "interleaved: the defaults against the explicit coupling at 2.5e-5 s: flexible \
+             {:.2}x, rigid {:.2}x faster; rigid against flexible {:.2}x",
+            r[0] / r[2],
+            r[1] / r[3],
+            r[1] / r[0]
+        );
+    }
     let def = run("default R300 flexible, wear on", base.clone(), seconds);
     // the per-step sweeps below run at 1e-4 s (denser rail modes than the defaults' are not
     // stable at the large step) and are compared with this run

@@ -856,17 +856,19 @@ impl WheelRail {
         let sigma = side.sigma();
         let ell = contact_ellipse(cp, normal, p);
         let t_fs = timing.map(|_| std::time::Instant::now());
-        // every step's creep forces from the single-precision force-only loop, so that the
-        // dynamics does not depend on when the wear is sampled; the per-cell field of the wear
-        // from the double-precision loop, only in the steps that sample it
+        // every step's creep forces from FASTSIM's single-precision loop, with the per-cell
+        // field of the wear only in the steps that sample it (the forces are the same bits
+        // either way, so the dynamics does not depend on when the wear is sampled)
         let accumulate = dt.is_some() && wear.is_some() && p.wear.enabled;
         let (mu, g, nu) = (p.contact.friction, p.contact.g_shear, p.contact.nu);
-        let sol = self
-            .fastsim
-            .solve_forces(ell.a, ell.b, cr, normal, mu, g, nu);
+        let solve = if accumulate {
+            Fastsim::solve_single
+        } else {
+            Fastsim::solve_forces
+        };
+        let sol = solve(&mut self.fastsim, ell.a, ell.b, cr, normal, mu, g, nu);
         let (fx, fy, mz) = (sol.fx, sol.fy, sol.mz);
         if let (true, Some((wear, weight))) = (accumulate, wear) {
-            self.fastsim.solve(ell.a, ell.b, cr, normal, mu, g, nu);
             wear.accumulate(
                 wi,
                 side,

@@ -79,10 +79,11 @@
 //! No allocation in [`Fastsim::solve`]: all buffers are sized in [`Fastsim::new`]. Where the
 //! processor has AVX (x86-64, detected at run time) the cell loop runs on vectors of four strips
 //! (`fastsim_avx`), bit for bit the scalar loop's result (tested), so every machine gives the same
-//! numbers. [`Fastsim::solve_forces`] (the forces without the field: every step's creep forces
-//! in the coupled simulation) runs its cell loop in single precision, eight strips per vector,
-//! with the strip constants and sums in double: within 1.4e-7 of the largest force component
-//! of [`Fastsim::solve`]'s (tested), bit for bit the same with and without AVX.
+//! numbers. [`Fastsim::solve_forces`] and [`Fastsim::solve_single`] (without and with the
+//! field: the coupled simulation's creep forces and wear field) run the cell loop in single
+//! precision, eight strips per vector, with the strip constants and sums in double: forces
+//! within 1.4e-7 of the largest force component of [`Fastsim::solve`]'s, tractions within
+//! 3.2e-7 of `mu p_max` (tested), bit for bit the same with and without AVX.
 
 use super::creepage::Creepage;
 use super::kalker;
@@ -280,7 +281,7 @@ impl Fastsim {
         g_shear: f64,
         nu: f64,
     ) -> &PatchSolution {
-        self.solve_impl(a, b, creep, normal_force, mu, g_shear, nu, true)
+        self.solve_impl(a, b, creep, normal_force, mu, g_shear, nu, true, false)
     }
 
     /// [`Fastsim::solve`] for the total forces only: the same integration with the cell loop in
@@ -302,7 +303,26 @@ impl Fastsim {
         g_shear: f64,
         nu: f64,
     ) -> &PatchSolution {
-        self.solve_impl(a, b, creep, normal_force, mu, g_shear, nu, false)
+        self.solve_impl(a, b, creep, normal_force, mu, g_shear, nu, false, true)
+    }
+
+    /// [`Fastsim::solve_forces`] with the per-cell field (tractions and slips, stored in double
+    /// precision from the single-precision loop): the forces bit for bit those of
+    /// [`Fastsim::solve_forces`], the field within the single-precision rounding of
+    /// [`Fastsim::solve`]'s (tests). The coupled simulation's solve in the steps that sample the
+    /// wear, so that every step's forces come from the same loop.
+    #[allow(clippy::too_many_arguments)]
+    pub fn solve_single(
+        &mut self,
+        a: f64,
+        b: f64,
+        creep: &Creepage,
+        normal_force: f64,
+        mu: f64,
+        g_shear: f64,
+        nu: f64,
+    ) -> &PatchSolution {
+        self.solve_impl(a, b, creep, normal_force, mu, g_shear, nu, true, true)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -316,6 +336,7 @@ impl Fastsim {
         g_shear: f64,
         nu: f64,
         field: bool,
+        single: bool,
     ) -> &PatchSolution {
         let valid = a > 0.0
             && b > 0.0
@@ -373,7 +394,7 @@ impl Fastsim {
         // and the totals are summed in strip order.
         while j < ny {
             let mut sums = [[0.0; 4]; 16];
-            let n_here = if !field {
+            let n_here = if single {
                 // single precision: sixteen or eight strips at a time, with or without AVX
                 // (the grouping does not change a strip's result)
                 if j + 16 <= ny {
@@ -390,13 +411,20 @@ impl Fastsim {
             } else {
                 1
             };
-            match (n_here, field) {
-                (16, false) => sums = strips_f32::<16>(s, j, &k, simd),
-                (8, false) => sums[..8].copy_from_slice(&strips_f32::<8>(s, j, &k, simd)),
-                (_, false) => sums[0] = strips_f32::<1>(s, j, &k, false)[0],
-                (8, true) => sums[..8].copy_from_slice(&strips::<8, true>(s, j, &k, simd)),
-                (4, true) => sums[..4].copy_from_slice(&strips::<4, true>(s, j, &k, simd)),
-                (_, true) => sums[0] = strips::<1, true>(s, j, &k, false)[0],
+            match (n_here, field, single) {
+                (16, false, true) => sums = strips_f32::<16, false>(s, j, &k, simd),
+                (16, true, true) => sums = strips_f32::<16, true>(s, j, &k, simd),
+                (8, false, true) => {
+                    sums[..8].copy_from_slice(&strips_f32::<8, false>(s, j, &k, simd))
+                }
+                (8, true, true) => {
+                    sums[..8].copy_from_slice(&strips_f32::<8, true>(s, j, &k, simd))
+                }
+                (_, false, true) => sums[0] = strips_f32::<1, false>(s, j, &k, false)[0],
+                (_, true, true) => sums[0] = strips_f32::<1, true>(s, j, &k, false)[0],
+                (8, _, false) => sums[..8].copy_from_slice(&strips::<8, true>(s, j, &k, simd)),
+                (4, _, false) => sums[..4].copy_from_slice(&strips::<4, true>(s, j, &k, simd)),
+                (_, _, false) => sums[0] = strips::<1, true>(s, j, &k, false)[0],
             }
             for t in sums.iter().take(n_here) {
                 fx += t[0];
@@ -487,7 +515,7 @@ fn strip_lanes<const L: usize>(s: &mut PatchSolution, j0: usize, k: &PatchConsts
 /// accumulated in single and scaled by the cell area in double. With `simd` (AVX present, `L` =
 /// 8 or 16) on one or two vectors of eight strips, bit for bit the scalar loop.
 #[inline(always)]
-fn strips_f32<const L: usize>(
+fn strips_f32<const L: usize, const FIELD: bool>(
     s: &mut PatchSolution,
     j0: usize,
     k: &PatchConsts,
@@ -508,31 +536,34 @@ fn strips_f32<const L: usize>(
         spin_half: (k.spin * 0.5) as f32,
         mu_pmax: k.mu_pmax as f32,
         inv_a2: k.inv_a2 as f32,
+        lx: k.lx as f32,
+        ly: k.ly as f32,
     };
-    let nx = s.nx;
     let mut sums = [[0.0f32; 4]; L];
     #[cfg(target_arch = "x86_64")]
     if simd && (L == 8 || L == 16) {
         // SAFETY: `simd` is only set where AVX was detected at run time (`simd_available`).
-        sums = unsafe { super::fastsim_avx::cells_f32::<L>(nx, &k32, &lanes32) };
+        sums = unsafe { super::fastsim_avx::cells_f32::<L, FIELD>(s, j0, &k32, &lanes32) };
     } else {
-        cells_f32::<L>(nx, &k32, &lanes32, &mut sums);
+        cells_f32::<L, FIELD>(s, j0, &k32, &lanes32, &mut sums);
     }
     #[cfg(not(target_arch = "x86_64"))]
     {
         let _ = simd;
-        cells_f32::<L>(nx, &k32, &lanes32, &mut sums);
+        cells_f32::<L, FIELD>(s, j0, &k32, &lanes32, &mut sums);
     }
     scale_sums(sums.map(|t| t.map(f64::from)), &lanes.dx, dy)
 }
 
-/// Single-precision [`PatchConsts`] of the force-only cell loop: `xi_y / L_y`,
-/// `phi / (2 L_phi)`, `mu p_max`, `1 / a^2`.
+/// Single-precision [`PatchConsts`] of the single-precision cell loop: `xi_y / L_y`,
+/// `phi / (2 L_phi)`, `mu p_max`, `1 / a^2` and the flexibilities `L_x`, `L_y`.
 pub(super) struct PatchConsts32 {
     pub(super) rate_y: f32,
     pub(super) spin_half: f32,
     pub(super) mu_pmax: f32,
     pub(super) inv_a2: f32,
+    pub(super) lx: f32,
+    pub(super) ly: f32,
 }
 
 /// Single-precision [`Lanes`].
@@ -544,16 +575,18 @@ pub(super) struct Lanes32<const L: usize> {
     pub(super) rate_x: [f32; L],
 }
 
-/// The force-only cell loop of `L` strips in single precision (scalar; the AVX loop performs
-/// the same operations in the same order): `[sum p_x, sum p_y, sum (x p_y - y p_x), slipping
-/// cells]` per strip.
+/// The cell loop of `L` strips in single precision (scalar; the AVX loop performs the same
+/// operations in the same order): `[sum p_x, sum p_y, sum (x p_y - y p_x), slipping cells]`
+/// per strip, and with `FIELD` the cell tractions and slips into `s` (as double).
 #[inline(always)]
-fn cells_f32<const L: usize>(
-    nx: usize,
+fn cells_f32<const L: usize, const FIELD: bool>(
+    s: &mut PatchSolution,
+    j0: usize,
     k: &PatchConsts32,
     lanes: &Lanes32<L>,
     acc: &mut [[f32; 4]; L],
 ) {
+    let nx = s.nx;
     let Lanes32 {
         y,
         ey,
@@ -573,11 +606,24 @@ fn cells_f32<const L: usize>(
             let mut qy = py[l] - (k.rate_y + k.spin_half * (x[l] + xn)) * h;
             let bound = k.mu_pmax * (ey[l] - xn * xn * k.inv_a2);
             let t2 = qx * qx + qy * qy;
+            let idx = (j0 + l) * nx + i;
             if t2 > bound * bound {
                 let f = bound / t2.sqrt();
-                qx *= f;
-                qy *= f;
+                let (psx, psy) = (qx * f, qy * f);
+                if FIELD {
+                    s.sx[idx] = f64::from(k.lx / h * (psx - qx));
+                    s.sy[idx] = f64::from(k.ly / h * (psy - qy));
+                }
+                qx = psx;
+                qy = psy;
                 acc[l][3] += 1.0;
+            } else if FIELD {
+                s.sx[idx] = 0.0;
+                s.sy[idx] = 0.0;
+            }
+            if FIELD {
+                s.px[idx] = f64::from(qx);
+                s.py[idx] = f64::from(qy);
             }
             acc[l][0] += qx;
             acc[l][1] += qy;
@@ -785,6 +831,51 @@ mod tests {
         println!("largest difference of a force: {worst:.1e} of the largest component");
     }
 
+    /// The single-precision solve with the field (the coupled simulation's in the steps that
+    /// sample the wear) gives the forces of the force-only solve bit for bit, and the field of
+    /// the double-precision solve within its rounding: tractions within 2e-6 of `mu p_max`
+    /// (measured 3.2e-7), slips within 1e-4 of the patch's largest slip (measured 1.2e-5: a
+    /// slip is a difference of two nearly equal tractions).
+    #[test]
+    fn single_precision_field_matches_the_double_precision_field() {
+        let mut full = Fastsim::new(DEFAULT_NX, DEFAULT_NY);
+        let mut single = Fastsim::new(DEFAULT_NX, DEFAULT_NY);
+        let mut lean = Fastsim::new(DEFAULT_NX, DEFAULT_NY);
+        let (mut worst_p, mut worst_s) = (0.0f64, 0.0f64);
+        for &(a, b) in &[(0.006, 0.004), (0.002, 0.009), (0.008, 0.003)] {
+            for &(xi_x, xi_y, phi) in &[
+                (1e-3, -2e-3, 0.5),
+                (-4e-3, 1e-3, -2.0),
+                (0.05, 0.02, 1.3),
+                (2e-4, 1e-4, 0.0),
+            ] {
+                let c = Creepage { xi_x, xi_y, phi };
+                let f = full.solve(a, b, &c, 9e4, 0.35, 8.2e10, 0.28).clone();
+                let g = single
+                    .solve_single(a, b, &c, 9e4, 0.35, 8.2e10, 0.28)
+                    .clone();
+                let l = lean.solve_forces(a, b, &c, 9e4, 0.35, 8.2e10, 0.28).clone();
+                let bits = |s: &PatchSolution| [s.fx, s.fy, s.mz].map(f64::to_bits);
+                assert_eq!(bits(&g), bits(&l), "{c:?}: forces of the two single solves");
+                assert!(!g.forces_only);
+                let p_scale = 0.35 * full.p_max;
+                let s_scale = f.sx.iter().chain(&f.sy).fold(0.0f64, |m, v| m.max(v.abs()));
+                for i in 0..f.px.len() {
+                    worst_p = worst_p
+                        .max((f.px[i] - g.px[i]).abs().max((f.py[i] - g.py[i]).abs()) / p_scale);
+                    if s_scale > 0.0 {
+                        worst_s = worst_s.max(
+                            (f.sx[i] - g.sx[i]).abs().max((f.sy[i] - g.sy[i]).abs()) / s_scale,
+                        );
+                    }
+                }
+            }
+        }
+        println!("single against double precision: tractions {worst_p:.1e}, slips {worst_s:.1e}");
+        assert!(worst_p < 2e-6, "tractions {worst_p:e}");
+        assert!(worst_s < 1e-4, "slips {worst_s:e}");
+    }
+
     #[test]
     fn simd_cell_loop_is_bit_identical_to_the_scalar_loop() {
         // grids with and without a remainder strip; stick, partial slip and full sliding, with
@@ -822,11 +913,22 @@ mod tests {
                         "forces differ: {nx}x{ny}, {c:?}"
                     );
                     assert_eq!(fast.slip_cells(), plain.slip_cells());
-                    // the single-precision force-only loop: AVX bit for bit the scalar loop
+                    // the single-precision loop: AVX bit for bit the scalar loop
                     let lf = fast.solve_forces(a, b, &c, 1e5, mu, 8.2e10, 0.28).clone();
                     let lp = plain.solve_forces(a, b, &c, 1e5, mu, 8.2e10, 0.28).clone();
                     assert_eq!(bits(&[lf.fx, lf.fy, lf.mz]), bits(&[lp.fx, lp.fy, lp.mz]));
                     assert_eq!(fast.slip_cells(), plain.slip_cells());
+                    let sf = fast.solve_single(a, b, &c, 1e5, mu, 8.2e10, 0.28).clone();
+                    let sp = plain.solve_single(a, b, &c, 1e5, mu, 8.2e10, 0.28).clone();
+                    for (u, v) in [
+                        (&sf.px, &sp.px),
+                        (&sf.py, &sp.py),
+                        (&sf.sx, &sp.sx),
+                        (&sf.sy, &sp.sy),
+                    ] {
+                        assert_eq!(bits(u), bits(v), "single cells: {nx}x{ny}, {c:?}");
+                    }
+                    assert_eq!(bits(&[sf.fx, sf.fy, sf.mz]), bits(&[lf.fx, lf.fy, lf.mz]));
                 }
             }
         }

@@ -1,6 +1,5 @@
 //! The FASTSIM cell loop of [`super::fastsim`] on four strips per AVX vector, and its
-//! single-precision force-only loop on eight (x86-64, chosen at run time where the processor
-//! has AVX).
+//! single-precision loop on eight (x86-64, chosen at run time where the processor has AVX).
 //!
 //! Every lane performs exactly the scalar loop's IEEE operations in the same order (no fused
 //! multiply-add, no reassociation), so the result is bit for bit the scalar one on every
@@ -131,21 +130,24 @@ pub(super) unsafe fn cells<const L: usize, const FIELD: bool>(
     sums
 }
 
-/// The force-only cell loop of [`super::fastsim`] in single precision on strips `0 .. L` of
-/// `lanes` (`L` = 8 or 16: one or two vectors of eight strips, interleaved): per strip
-/// `[sum p_x, sum p_y, sum (x p_y - y p_x), slipping cells]` (before the cell area), every lane
-/// the scalar single-precision loop's operations in the same order (bit for bit its result).
+/// The single-precision cell loop of [`super::fastsim`] on strips `j0 .. j0 + L` (`L` = 8 or
+/// 16: one or two vectors of eight strips, interleaved): per strip `[sum p_x, sum p_y,
+/// sum (x p_y - y p_x), slipping cells]` (before the cell area), and with `FIELD` the cell
+/// tractions and slips (as double); every lane the scalar single-precision loop's operations
+/// in the same order (bit for bit its result).
 ///
 /// # Safety
 /// The processor must support AVX.
 #[target_feature(enable = "avx")]
-pub(super) unsafe fn cells_f32<const L: usize>(
-    nx: usize,
+pub(super) unsafe fn cells_f32<const L: usize, const FIELD: bool>(
+    s: &mut PatchSolution,
+    j0: usize,
     k: &PatchConsts32,
     lanes: &Lanes32<L>,
 ) -> [[f32; 4]; L] {
     assert!(L == 8 || L == 16, "eight or sixteen strips");
     let nv = L / 8;
+    let nx = s.nx;
     let zero = _mm256_setzero_ps();
     let mut aj = [zero; 2];
     let mut dx = [zero; 2];
@@ -163,7 +165,9 @@ pub(super) unsafe fn cells_f32<const L: usize>(
     let spin_half = _mm256_set1_ps(k.spin_half);
     let mu_pmax = _mm256_set1_ps(k.mu_pmax);
     let inv_a2 = _mm256_set1_ps(k.inv_a2);
+    let (lx, ly) = (_mm256_set1_ps(k.lx), _mm256_set1_ps(k.ly));
     let one = _mm256_set1_ps(1.0);
+    let mut cell = [[0.0f32; 8]; 4];
     let mut x = aj;
     let mut px = [zero; 2];
     let mut py = [zero; 2];
@@ -182,12 +186,39 @@ pub(super) unsafe fn cells_f32<const L: usize>(
             );
             let t2 = _mm256_add_ps(_mm256_mul_ps(qx, qx), _mm256_mul_ps(qy, qy));
             let slip = _mm256_cmp_ps::<_CMP_GT_OQ>(t2, _mm256_mul_ps(bound, bound));
-            let (tx, ty) = if _mm256_movemask_ps(slip) != 0 {
+            let any = _mm256_movemask_ps(slip) != 0;
+            let (tx, ty) = if any {
                 let f = _mm256_blendv_ps(one, _mm256_div_ps(bound, _mm256_sqrt_ps(t2)), slip);
                 (_mm256_mul_ps(qx, f), _mm256_mul_ps(qy, f))
             } else {
                 (qx, qy)
             };
+            if FIELD {
+                // slip w = (L / h) (p_s - q) where the cell slips, 0 where it sticks
+                let (wx, wy) = if any {
+                    let d = _mm256_div_ps(lx, h);
+                    let wx = _mm256_and_ps(slip, _mm256_mul_ps(d, _mm256_sub_ps(tx, qx)));
+                    let d = _mm256_div_ps(ly, h);
+                    (
+                        wx,
+                        _mm256_and_ps(slip, _mm256_mul_ps(d, _mm256_sub_ps(ty, qy))),
+                    )
+                } else {
+                    (zero, zero)
+                };
+                let [bx, by, bpx, bpy] = &mut cell;
+                _mm256_storeu_ps(bx.as_mut_ptr(), wx);
+                _mm256_storeu_ps(by.as_mut_ptr(), wy);
+                _mm256_storeu_ps(bpx.as_mut_ptr(), tx);
+                _mm256_storeu_ps(bpy.as_mut_ptr(), ty);
+                for l in 0..8 {
+                    let idx = (j0 + 8 * v + l) * nx + i;
+                    s.sx[idx] = f64::from(bx[l]);
+                    s.sy[idx] = f64::from(by[l]);
+                    s.px[idx] = f64::from(bpx[l]);
+                    s.py[idx] = f64::from(bpy[l]);
+                }
+            }
             an[v] = _mm256_add_ps(an[v], _mm256_and_ps(slip, one));
             ax[v] = _mm256_add_ps(ax[v], tx);
             ay[v] = _mm256_add_ps(ay[v], ty);
