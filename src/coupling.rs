@@ -999,6 +999,21 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 mod tests {
     use super::*;
 
+    /// The rows `u` (of `xi_x`) and `w` (of `xi_y`) of [`creep_damping`]'s doc, written out
+    /// from it for the tests: contact angle, contact point relative to the wheelset centre.
+    fn creep_rows(angle: f64, (cx, cy, cz): (f64, f64, f64), sigma: f64) -> ([f64; 5], [f64; 5]) {
+        let (sd, cd) = angle.sin_cos();
+        let u = [1.0, 0.0, 0.0, cz, -cy];
+        let w = [
+            0.0,
+            cd,
+            sigma * cy * sd - cz * cd,
+            -sigma * cx * sd,
+            cx * cd,
+        ];
+        (u, w)
+    }
+
     /// The velocity-to-creepage rows of [`creep_damping`] (`u` for `xi_x`, `w` for `xi_y`, in
     /// [`DAMPED_DOFS`] order) are the creepage kinematics' own: `V d xi / d v` of
     /// `creepages_and_normal_velocity` (finite differences; exact, the creepages are linear in
@@ -1027,15 +1042,7 @@ mod tests {
                 z: cz,
                 ..ContactPoint::default()
             };
-            let (sd, cd) = angle.sin_cos();
-            let u = [1.0, 0.0, 0.0, cz, -cy];
-            let w = [
-                0.0,
-                cd,
-                sigma * cy * sd - cz * cd,
-                -sigma * cx * sd,
-                cx * cd,
-            ];
+            let (u, w) = creep_rows(angle, (cx, cy, cz), sigma);
             // D from the function at zero creepage (nothing saturates, s = 1):
             // k11 u u^T + k22 w w^T with Kalker's linear coefficients over V
             let c0 = Creepage::default();
@@ -1123,15 +1130,7 @@ mod tests {
             let sol = fs.solve_forces(a, b, &c0, normal, mu, g, nu);
             let (fx, fy) = (sol.fx, sol.fy);
             let d = creep_damping((a, b), fs.flexibilities(), (fx, fy), &c0, &cp, sigma, speed);
-            let (sd, cd) = angle.sin_cos();
-            let u = [1.0, 0.0, 0.0, cz, -cy];
-            let w = [
-                0.0,
-                cd,
-                sigma * cy * sd - cz * cd,
-                -sigma * cx * sd,
-                cx * cd,
-            ];
+            let (u, w) = creep_rows(angle, (cx, cy, cz), sigma);
             let q = |fs: &mut Fastsim, dv: &[f64; 5]| -> [f64; 5] {
                 let cr = Creepage {
                     xi_x: c0.xi_x + (0..5).map(|j| u[j] * dv[j]).sum::<f64>() / speed,

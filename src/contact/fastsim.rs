@@ -472,22 +472,23 @@ fn strips<const L: usize, const FIELD: bool>(
 ) -> [[f64; 4]; L] {
     let lanes = strip_lanes::<L>(s, j0, k);
     let dy = (2.0 / k.ny as f64) * k.b;
+    let c = k.cell();
     let mut acc = [[0.0; 4]; L];
     #[cfg(target_arch = "x86_64")]
     if simd && (L == 4 || L == 8) {
         // SAFETY: `simd` is only set where AVX was detected at run time (`simd_available`).
-        let sums = unsafe { super::fastsim_avx::cells::<L, FIELD>(s, j0, k, &lanes) };
+        let sums = unsafe { super::fastsim_avx::cells::<L, FIELD>(s, j0, &c, &lanes) };
         return scale_sums(sums, &lanes.dx, dy);
     }
     let _ = simd;
-    cells::<L, FIELD>(s, j0, k, &lanes, &mut acc);
+    cells::<f64, L, FIELD>(s, j0, &c, &lanes, &mut acc);
     scale_sums(acc, &lanes.dx, dy)
 }
 
 /// The per-strip constants of strips `j0 .. j0 + L` (double precision), written into `s`'s
 /// strip arrays as well.
 #[inline(always)]
-fn strip_lanes<const L: usize>(s: &mut PatchSolution, j0: usize, k: &PatchConsts) -> Lanes<L> {
+fn strip_lanes<const L: usize>(s: &mut PatchSolution, j0: usize, k: &PatchConsts) -> Lanes<f64, L> {
     let nx = s.nx;
     let dv = 2.0 / k.ny as f64;
     let mut lanes = Lanes {
@@ -524,14 +525,14 @@ fn strips_f32<const L: usize, const FIELD: bool>(
     let lanes = strip_lanes::<L>(s, j0, k);
     let dy = (2.0 / k.ny as f64) * k.b;
     let single = |v: &[f64; L]| v.map(|x| x as f32);
-    let lanes32 = Lanes32 {
+    let lanes32 = Lanes {
         y: single(&lanes.y),
         ey: single(&lanes.ey),
         aj: single(&lanes.aj),
         dx: single(&lanes.dx),
         rate_x: single(&lanes.rate_x),
     };
-    let k32 = PatchConsts32 {
+    let k32 = CellConsts {
         rate_y: k.rate_y as f32,
         spin_half: (k.spin * 0.5) as f32,
         mu_pmax: k.mu_pmax as f32,
@@ -545,49 +546,99 @@ fn strips_f32<const L: usize, const FIELD: bool>(
         // SAFETY: `simd` is only set where AVX was detected at run time (`simd_available`).
         sums = unsafe { super::fastsim_avx::cells_f32::<L, FIELD>(s, j0, &k32, &lanes32) };
     } else {
-        cells_f32::<L, FIELD>(s, j0, &k32, &lanes32, &mut sums);
+        cells::<f32, L, FIELD>(s, j0, &k32, &lanes32, &mut sums);
     }
     #[cfg(not(target_arch = "x86_64"))]
     {
         let _ = simd;
-        cells_f32::<L, FIELD>(s, j0, &k32, &lanes32, &mut sums);
+        cells::<f32, L, FIELD>(s, j0, &k32, &lanes32, &mut sums);
     }
     scale_sums(sums.map(|t| t.map(f64::from)), &lanes.dx, dy)
 }
 
-/// Single-precision [`PatchConsts`] of the single-precision cell loop: `xi_y / L_y`,
-/// `phi / (2 L_phi)`, `mu p_max`, `1 / a^2` and the flexibilities `L_x`, `L_y`.
-pub(super) struct PatchConsts32 {
-    pub(super) rate_y: f32,
-    pub(super) spin_half: f32,
-    pub(super) mu_pmax: f32,
-    pub(super) inv_a2: f32,
-    pub(super) lx: f32,
-    pub(super) ly: f32,
+/// The constants of a cell loop in its type `T`: `xi_y / L_y`, `phi / (2 L_phi)`, `mu p_max`,
+/// `1 / a^2` and the flexibilities `L_x`, `L_y`.
+pub(super) struct CellConsts<T> {
+    pub(super) rate_y: T,
+    pub(super) spin_half: T,
+    pub(super) mu_pmax: T,
+    pub(super) inv_a2: T,
+    pub(super) lx: T,
+    pub(super) ly: T,
 }
 
-/// Single-precision [`Lanes`].
-pub(super) struct Lanes32<const L: usize> {
-    pub(super) y: [f32; L],
-    pub(super) ey: [f32; L],
-    pub(super) aj: [f32; L],
-    pub(super) dx: [f32; L],
-    pub(super) rate_x: [f32; L],
+impl PatchConsts {
+    /// The cell loop's constants in double precision.
+    fn cell(&self) -> CellConsts<f64> {
+        CellConsts {
+            rate_y: self.rate_y,
+            spin_half: self.spin * 0.5,
+            mu_pmax: self.mu_pmax,
+            inv_a2: self.inv_a2,
+            lx: self.lx,
+            ly: self.ly,
+        }
+    }
 }
 
-/// The cell loop of `L` strips in single precision (scalar; the AVX loop performs the same
-/// operations in the same order): `[sum p_x, sum p_y, sum (x p_y - y p_x), slipping cells]`
-/// per strip, and with `FIELD` the cell tractions and slips into `s` (as double).
+/// The floating-point type of a cell loop: `f64` ([`Fastsim::solve`]) or `f32`
+/// ([`Fastsim::solve_forces`], [`Fastsim::solve_single`]).
+pub(super) trait CellFloat:
+    Copy
+    + PartialOrd
+    + std::ops::Add<Output = Self>
+    + std::ops::Sub<Output = Self>
+    + std::ops::Mul<Output = Self>
+    + std::ops::Div<Output = Self>
+    + std::ops::AddAssign
+{
+    const ZERO: Self;
+    const HALF: Self;
+    const ONE: Self;
+    fn sqrt(self) -> Self;
+    /// `i as Self`.
+    fn of_index(i: usize) -> Self;
+    fn to_f64(self) -> f64;
+}
+
+/// [`CellFloat`] for a primitive float type.
+macro_rules! cell_float {
+    ($t:ty) => {
+        impl CellFloat for $t {
+            const ZERO: Self = 0.0;
+            const HALF: Self = 0.5;
+            const ONE: Self = 1.0;
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                <$t>::sqrt(self)
+            }
+            #[inline(always)]
+            fn of_index(i: usize) -> Self {
+                i as $t
+            }
+            #[inline(always)]
+            fn to_f64(self) -> f64 {
+                f64::from(self)
+            }
+        }
+    };
+}
+cell_float!(f64);
+cell_float!(f32);
+
+/// The cell loop of `L` strips (scalar, in `T`; the AVX loops perform the same operations in
+/// the same order): `[sum p_x, sum p_y, sum (x p_y - y p_x), slipping cells]` per strip into
+/// `acc`, and with `FIELD` the cell tractions and slips into `s` (as double).
 #[inline(always)]
-fn cells_f32<const L: usize, const FIELD: bool>(
+fn cells<T: CellFloat, const L: usize, const FIELD: bool>(
     s: &mut PatchSolution,
     j0: usize,
-    k: &PatchConsts32,
-    lanes: &Lanes32<L>,
-    acc: &mut [[f32; 4]; L],
+    k: &CellConsts<T>,
+    lanes: &Lanes<T, L>,
+    acc: &mut [[T; 4]; L],
 ) {
     let nx = s.nx;
-    let Lanes32 {
+    let Lanes {
         y,
         ey,
         aj,
@@ -595,10 +646,10 @@ fn cells_f32<const L: usize, const FIELD: bool>(
         rate_x,
     } = lanes;
     let mut x = *aj;
-    let mut px = [0.0f32; L];
-    let mut py = [0.0f32; L];
+    let mut px = [T::ZERO; L];
+    let mut py = [T::ZERO; L];
     for i in 0..nx {
-        let fi = i as f32 + 0.5;
+        let fi = T::of_index(i) + T::HALF;
         for l in 0..L {
             let xn = aj[l] - fi * dx[l];
             let h = x[l] - xn;
@@ -611,19 +662,19 @@ fn cells_f32<const L: usize, const FIELD: bool>(
                 let f = bound / t2.sqrt();
                 let (psx, psy) = (qx * f, qy * f);
                 if FIELD {
-                    s.sx[idx] = f64::from(k.lx / h * (psx - qx));
-                    s.sy[idx] = f64::from(k.ly / h * (psy - qy));
+                    s.sx[idx] = (k.lx / h * (psx - qx)).to_f64();
+                    s.sy[idx] = (k.ly / h * (psy - qy)).to_f64();
                 }
                 qx = psx;
                 qy = psy;
-                acc[l][3] += 1.0;
+                acc[l][3] += T::ONE;
             } else if FIELD {
                 s.sx[idx] = 0.0;
                 s.sy[idx] = 0.0;
             }
             if FIELD {
-                s.px[idx] = f64::from(qx);
-                s.py[idx] = f64::from(qy);
+                s.px[idx] = qx.to_f64();
+                s.py[idx] = qy.to_f64();
             }
             acc[l][0] += qx;
             acc[l][1] += qy;
@@ -650,12 +701,12 @@ fn simd_available() -> bool {
 
 /// Per-strip constants of a group of `L` strips: centre `y`, `1 - (y/b)^2`, half-length
 /// `a_j`, cell length and `xi_x / L_x - phi y / L_phi`.
-pub(super) struct Lanes<const L: usize> {
-    pub(super) y: [f64; L],
-    pub(super) ey: [f64; L],
-    pub(super) aj: [f64; L],
-    pub(super) dx: [f64; L],
-    pub(super) rate_x: [f64; L],
+pub(super) struct Lanes<T, const L: usize> {
+    pub(super) y: [T; L],
+    pub(super) ey: [T; L],
+    pub(super) aj: [T; L],
+    pub(super) dx: [T; L],
+    pub(super) rate_x: [T; L],
 }
 
 /// Multiplies the cell sums by the cell areas.
@@ -668,66 +719,6 @@ fn scale_sums<const L: usize>(mut acc: [[f64; 4]; L], dx: &[f64; L], dy: f64) ->
         acc[l][2] *= da;
     }
     acc
-}
-
-/// The cell loop of `L` strips (scalar): accumulates `[sum p_x, sum p_y, sum (x p_y - y p_x),
-/// slipping cells]` per strip into `acc`.
-#[inline(always)]
-fn cells<const L: usize, const FIELD: bool>(
-    s: &mut PatchSolution,
-    j0: usize,
-    k: &PatchConsts,
-    lanes: &Lanes<L>,
-    acc: &mut [[f64; 4]; L],
-) {
-    let nx = s.nx;
-    let Lanes {
-        y,
-        ey,
-        aj,
-        dx,
-        rate_x,
-    } = lanes;
-    let mut x = *aj;
-    let mut px = [0.0; L];
-    let mut py = [0.0; L];
-    for i in 0..nx {
-        let fi = i as f64 + 0.5;
-        for l in 0..L {
-            let xn = aj[l] - fi * dx[l];
-            let h = x[l] - xn;
-            let mut qx = px[l] - rate_x[l] * h;
-            let mut qy = py[l] - (k.rate_y + k.spin * 0.5 * (x[l] + xn)) * h;
-            let bound = k.mu_pmax * (ey[l] - xn * xn * k.inv_a2);
-            let t2 = qx * qx + qy * qy;
-            let idx = (j0 + l) * nx + i;
-            if t2 > bound * bound {
-                let f = bound / t2.sqrt();
-                let psx = qx * f;
-                let psy = qy * f;
-                if FIELD {
-                    s.sx[idx] = k.lx / h * (psx - qx);
-                    s.sy[idx] = k.ly / h * (psy - qy);
-                }
-                qx = psx;
-                qy = psy;
-                acc[l][3] += 1.0;
-            } else if FIELD {
-                s.sx[idx] = 0.0;
-                s.sy[idx] = 0.0;
-            }
-            if FIELD {
-                s.px[idx] = qx;
-                s.py[idx] = qy;
-            }
-            acc[l][0] += qx;
-            acc[l][1] += qy;
-            acc[l][2] += xn * qy - y[l] * qx;
-            px[l] = qx;
-            py[l] = qy;
-            x[l] = xn;
-        }
-    }
 }
 
 impl Default for Fastsim {

@@ -8,7 +8,7 @@
 //! stick skips the square root and the divisions (`q` and a zero slip, exactly what the blend
 //! gives). The per-cell field is written through bounds-checked indexing.
 
-use super::fastsim::{Lanes, Lanes32, PatchConsts, PatchConsts32, PatchSolution};
+use super::fastsim::{CellConsts, Lanes, PatchSolution};
 use std::arch::x86_64::*;
 
 /// The cell loop of strips `j0 .. j0 + L` (`L` = 4 or 8: one or two vectors of four strips,
@@ -22,8 +22,8 @@ use std::arch::x86_64::*;
 pub(super) unsafe fn cells<const L: usize, const FIELD: bool>(
     s: &mut PatchSolution,
     j0: usize,
-    k: &PatchConsts,
-    lanes: &Lanes<L>,
+    k: &CellConsts<f64>,
+    lanes: &Lanes<f64, L>,
 ) -> [[f64; 4]; L] {
     assert!(L == 4 || L == 8, "four or eight strips");
     let nv = L / 4;
@@ -42,7 +42,7 @@ pub(super) unsafe fn cells<const L: usize, const FIELD: bool>(
         rate_x[v] = _mm256_loadu_pd(lanes.rate_x[4 * v..].as_ptr());
     }
     let rate_y = _mm256_set1_pd(k.rate_y);
-    let spin_half = _mm256_set1_pd(k.spin * 0.5);
+    let spin_half = _mm256_set1_pd(k.spin_half);
     let mu_pmax = _mm256_set1_pd(k.mu_pmax);
     let inv_a2 = _mm256_set1_pd(k.inv_a2);
     let lx = _mm256_set1_pd(k.lx);
@@ -142,8 +142,8 @@ pub(super) unsafe fn cells<const L: usize, const FIELD: bool>(
 pub(super) unsafe fn cells_f32<const L: usize, const FIELD: bool>(
     s: &mut PatchSolution,
     j0: usize,
-    k: &PatchConsts32,
-    lanes: &Lanes32<L>,
+    k: &CellConsts<f32>,
+    lanes: &Lanes<f32, L>,
 ) -> [[f32; 4]; L] {
     assert!(L == 8 || L == 16, "eight or sixteen strips");
     let nv = L / 8;
