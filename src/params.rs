@@ -503,7 +503,8 @@ pub struct WearParams {
     pub fine_grid: f64,
     /// Interval between the wear samples (s): the wear is accumulated from the contact field
     /// of one internal step in every interval, weighted by the time since the last sample;
-    /// 0 = every internal step. Default 1e-3 s (converged, `docs/wear.md`).
+    /// 0 = every internal step. Default 5e-3 s (within 0.3 % of every-step sampling on 3 s of
+    /// curving, 0.15 % on 6 s; `docs/wear.md`).
     pub sample_interval: f64,
 }
 
