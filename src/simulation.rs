@@ -236,6 +236,10 @@ pub struct Simulation {
     /// matrices of t_n are the wheels' contacts' `creep_damping`).
     damped_prev: [[f64; 5]; 4],
     outputs: Outputs,
+    /// Each wheel's wear samples (`WheelWear::samples`) when its wear outputs (depth on the
+    /// output grid, area, max depth) were last computed; they are recomputed only after a new
+    /// sample (every `wear.sample_interval`, not every communication step).
+    wear_outputs_at: [u64; NWHEEL],
     #[serde(skip)]
     timing: Option<StepTimings>,
     /// Warnings of the initialisation (layout steps), for the FMI layer's logger.
@@ -413,6 +417,7 @@ impl Simulation {
             radii_stale: [true; NWHEEL],
             damped_prev: [[0.0; 5]; 4],
             outputs,
+            wear_outputs_at: [u64::MAX; NWHEEL],
             timing: None,
             warnings,
             params,
@@ -952,15 +957,19 @@ impl Simulation {
                         out.contact_position = 0.0;
                     }
                 }
-                self.wear.depth_on_output_grid(wi, &mut out.wear_depth);
+                let samples = self.wear.wheels.get(wi).map_or(0, |w| w.samples);
+                if samples != self.wear_outputs_at[wi] {
+                    self.wear.depth_on_output_grid(wi, &mut out.wear_depth);
+                    out.wear_area = self.wear.wear_area(wi);
+                    out.wear_depth_max = self.wear.max_depth(wi);
+                    self.wear_outputs_at[wi] = samples;
+                }
                 // 0 where a measuring point does not exist (never NaN in the outputs)
                 let fd = &self.flange[wi];
                 let or_zero = |v: f64| if v.is_finite() { v } else { 0.0 };
                 out.flange_thickness = or_zero(fd.sd);
                 out.flange_height = or_zero(fd.sh);
                 out.flange_slope = or_zero(fd.qr);
-                out.wear_area = self.wear.wear_area(wi);
-                out.wear_depth_max = self.wear.max_depth(wi);
             }
             wo.unloading_ratio = unload.max(0.0);
             // `equivalent_conicity` is written by `refresh_indicators` only

@@ -26,7 +26,7 @@ use serde::{Deserialize, Serialize};
 /// Magic bytes at the start of a serialized state.
 pub const MAGIC: &[u8; 8] = b"LTWSTATE";
 /// Version of the byte format; bump it whenever [`SavedState`] or any serialized type changes.
-pub const FORMAT_VERSION: u32 = 8;
+pub const FORMAT_VERSION: u32 = 9;
 /// Largest payload accepted (bytes); guards against absurd length fields.
 pub const MAX_PAYLOAD: u64 = 1 << 32;
 

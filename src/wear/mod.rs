@@ -141,6 +141,9 @@ pub struct WheelWear {
     /// Wear number `T gamma` of the last step, summed over the wheel's contacts (N); set by the
     /// caller with [`WearModel::wear_number`].
     pub wear_number: f64,
+    /// Wear samples accumulated since the start (`depth_total` and `area_total` change only
+    /// with one): a reader of the wear outputs recomputes them only when this has changed.
+    pub samples: u64,
 }
 
 /// Online wear model of all wheels.
@@ -252,6 +255,7 @@ impl WearModel {
             revolutions: 0,
             updates: 0,
             wear_number: 0.0,
+            samples: 0,
         };
         WearModel {
             wheels: vec![wheel; n_wheels],
@@ -350,6 +354,7 @@ impl WearModel {
         let (s0, ds) = (self.s0, self.ds);
         let mode = self.cell_traction;
         let ww = &mut self.wheels[wheel];
+        ww.samples += 1;
         let n = ww.depth_total.len();
         let s_end = s0 + n as f64 * ds;
         for j in 0..ny {
