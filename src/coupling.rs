@@ -290,14 +290,30 @@ pub fn normal_law_g(cp: &ContactPoint, p: &Params, nominal: f64) -> f64 {
 /// strongly, in the order of [`creep_damping`]: longitudinal, lateral, roll, spin, yaw.
 pub const DAMPED_DOFS: [usize; 5] = [dof::X, dof::Y, dof::ROLL, dof::SPIN, dof::YAW];
 
-/// The damping matrix of one contact's creep forces on the wheelset velocities
-/// `(v_x, v_y, roll_rate, Omega, yaw_rate)` ([`DAMPED_DOFS`]), `D = -d Q / d v` of the
-/// generalised forces `Q` (N s/m, N s, N m s): `D = k11 u u^T + k22 w w^T` with
+/// The rows `u` and `w` of one contact on the wheelset velocities
+/// `(v_x, v_y, roll_rate, Omega, yaw_rate)` ([`DAMPED_DOFS`]), for the contact point `r`
+/// relative to the wheelset centre and the contact angle's sine and cosine `(sin d, cos d)`:
 /// `u = (1, 0, 0, r_z, -r_y)`, both the generalised force of `F_x` (force, its moment `r_z F_x`
 /// about the axle and `-r_y F_x` about the vertical) and `V d xi_x / d v`
 /// (`crate::contact::creepage`: `xi_x ~ (v_x + Omega r_z - yaw_rate r_y) / V + ...`), and
 /// `w = (0, cos d, sigma r_y sin d - r_z cos d, -sigma r_x sin d, r_x cos d)` the same for
-/// `F_y` along `t_y = (0, cos d, sigma sin d)`;
+/// `F_y` along `t_y = (0, cos d, sigma sin d)` (the creepage kinematics' own derivatives for
+/// the centred wheelset; unit test).
+pub fn creep_rows((sd, cd): (f64, f64), r: [f64; 3], sigma: f64) -> ([f64; 5], [f64; 5]) {
+    let u = [1.0, 0.0, 0.0, r[2], -r[1]];
+    let w = [
+        0.0,
+        cd,
+        sigma * r[1] * sd - r[2] * cd,
+        -sigma * r[0] * sd,
+        r[0] * cd,
+    ];
+    (u, w)
+}
+
+/// The damping matrix of one contact's creep forces on the wheelset velocities
+/// ([`DAMPED_DOFS`]), `D = -d Q / d v` of the generalised forces `Q` (N s/m, N s, N m s):
+/// `D = k11 u u^T + k22 w w^T` with the contact's rows `(u, w)` ([`creep_rows`]);
 /// `k11 = s f11 / V`, `k22 = s f22 / V` with Kalker's linear coefficients
 /// `f11 = G a b C11 = 8 a^2 b / (3 L_x)`, `f22 = 8 a^2 b / (3 L_y)` (from FASTSIM's
 /// flexibilities, so that FASTSIM's no-slip limit is exactly `F = -f xi`) and
@@ -312,8 +328,7 @@ pub fn creep_damping(
     (lx, ly, lphi): (f64, f64, f64),
     (fx, fy): (f64, f64),
     cr: &Creepage,
-    cp: &ContactPoint,
-    sigma: f64,
+    (u, w): ([f64; 5], [f64; 5]),
     speed: f64,
 ) -> [[f64; 5]; 5] {
     let zero = [[0.0; 5]; 5];
@@ -334,15 +349,6 @@ pub fn creep_damping(
         1.0
     };
     let (k11, k22) = (sat * f11 / speed.abs(), sat * f22 / speed.abs());
-    let (sd, cd) = cp.angle.sin_cos();
-    let u = [1.0, 0.0, 0.0, cp.z, -cp.y];
-    let w = [
-        0.0,
-        cd,
-        sigma * cp.y * sd - cp.z * cd,
-        -sigma * cp.x * sd,
-        cp.x * cd,
-    ];
     let mut d = zero;
     for i in 0..5 {
         for j in i..5 {
@@ -905,8 +911,7 @@ impl WheelRail {
             self.fastsim.flexibilities(),
             (fx, fy),
             cr,
-            cp,
-            sigma,
+            creep_rows((sd, cd), r, sigma),
             p.vehicle.speed,
         );
         for (row, dr) in wc.creep_damping.iter_mut().zip(d) {
@@ -999,21 +1004,6 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 mod tests {
     use super::*;
 
-    /// The rows `u` (of `xi_x`) and `w` (of `xi_y`) of [`creep_damping`]'s doc, written out
-    /// from it for the tests: contact angle, contact point relative to the wheelset centre.
-    fn creep_rows(angle: f64, (cx, cy, cz): (f64, f64, f64), sigma: f64) -> ([f64; 5], [f64; 5]) {
-        let (sd, cd) = angle.sin_cos();
-        let u = [1.0, 0.0, 0.0, cz, -cy];
-        let w = [
-            0.0,
-            cd,
-            sigma * cy * sd - cz * cd,
-            -sigma * cx * sd,
-            cx * cd,
-        ];
-        (u, w)
-    }
-
     /// The velocity-to-creepage rows of [`creep_damping`] (`u` for `xi_x`, `w` for `xi_y`, in
     /// [`DAMPED_DOFS`] order) are the creepage kinematics' own: `V d xi / d v` of
     /// `creepages_and_normal_velocity` (finite differences; exact, the creepages are linear in
@@ -1042,11 +1032,12 @@ mod tests {
                 z: cz,
                 ..ContactPoint::default()
             };
-            let (u, w) = creep_rows(angle, (cx, cy, cz), sigma);
+            let rows = creep_rows(angle.sin_cos(), [cx, cy, cz], sigma);
+            let (u, w) = rows;
             // D from the function at zero creepage (nothing saturates, s = 1):
             // k11 u u^T + k22 w w^T with Kalker's linear coefficients over V
             let c0 = Creepage::default();
-            let d = creep_damping((a, b), flex, (0.0, 0.0), &c0, &cp, sigma, speed);
+            let d = creep_damping((a, b), flex, (0.0, 0.0), &c0, rows, speed);
             let f11 = 8.0 * a * a * b / (3.0 * flex.0) / speed;
             let f22 = 8.0 * a * a * b / (3.0 * flex.1) / speed;
             for i in 0..5 {
@@ -1112,16 +1103,9 @@ mod tests {
         let (a, b, normal) = (6e-3, 4e-3, 1e5);
         let mut fs = Fastsim::new(50, 16);
         for (angle, cx, cy, cz, sigma) in [
-            (0.02, 0.0, 0.75, -0.46, 1.0),
+            (0.02f64, 0.0, 0.75, -0.46, 1.0),
             (1.05, 4e-3, -0.72, -0.48, -1.0),
         ] {
-            let cp = ContactPoint {
-                angle,
-                x: cx,
-                y: cy,
-                z: cz,
-                ..ContactPoint::default()
-            };
             let c0 = Creepage {
                 xi_x: 2e-6,
                 xi_y: -1e-6,
@@ -1129,8 +1113,9 @@ mod tests {
             };
             let sol = fs.solve_forces(a, b, &c0, normal, mu, g, nu);
             let (fx, fy) = (sol.fx, sol.fy);
-            let d = creep_damping((a, b), fs.flexibilities(), (fx, fy), &c0, &cp, sigma, speed);
-            let (u, w) = creep_rows(angle, (cx, cy, cz), sigma);
+            let rows = creep_rows(angle.sin_cos(), [cx, cy, cz], sigma);
+            let (u, w) = rows;
+            let d = creep_damping((a, b), fs.flexibilities(), (fx, fy), &c0, rows, speed);
             let q = |fs: &mut Fastsim, dv: &[f64; 5]| -> [f64; 5] {
                 let cr = Creepage {
                     xi_x: c0.xi_x + (0..5).map(|j| u[j] * dv[j]).sum::<f64>() / speed,
@@ -1167,15 +1152,7 @@ mod tests {
             };
             let s = fs.solve_forces(a, b, &sat, normal, mu, g, nu);
             let (sfx, sfy) = (s.fx, s.fy);
-            let ds = creep_damping(
-                (a, b),
-                fs.flexibilities(),
-                (sfx, sfy),
-                &sat,
-                &cp,
-                sigma,
-                speed,
-            );
+            let ds = creep_damping((a, b), fs.flexibilities(), (sfx, sfy), &sat, rows, speed);
             let ratio = ds[0][0] / d[0][0];
             let want = sfx.hypot(sfy) / (d[0][0] * speed * 5e-2);
             assert!(
