@@ -281,7 +281,7 @@ impl Fastsim {
         g_shear: f64,
         nu: f64,
     ) -> &PatchSolution {
-        self.solve_impl(a, b, creep, normal_force, mu, g_shear, nu, true, false)
+        self.solve_impl(a, b, creep, normal_force, mu, g_shear, nu, Loop::Double)
     }
 
     /// [`Fastsim::solve`] for the total forces only: the same integration with the cell loop in
@@ -303,7 +303,16 @@ impl Fastsim {
         g_shear: f64,
         nu: f64,
     ) -> &PatchSolution {
-        self.solve_impl(a, b, creep, normal_force, mu, g_shear, nu, false, true)
+        self.solve_impl(
+            a,
+            b,
+            creep,
+            normal_force,
+            mu,
+            g_shear,
+            nu,
+            Loop::SingleForces,
+        )
     }
 
     /// [`Fastsim::solve_forces`] with the per-cell field (tractions and slips, stored in double
@@ -322,7 +331,16 @@ impl Fastsim {
         g_shear: f64,
         nu: f64,
     ) -> &PatchSolution {
-        self.solve_impl(a, b, creep, normal_force, mu, g_shear, nu, true, true)
+        self.solve_impl(
+            a,
+            b,
+            creep,
+            normal_force,
+            mu,
+            g_shear,
+            nu,
+            Loop::SingleField,
+        )
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -335,8 +353,7 @@ impl Fastsim {
         mu: f64,
         g_shear: f64,
         nu: f64,
-        field: bool,
-        single: bool,
+        mode: Loop,
     ) -> &PatchSolution {
         let valid = a > 0.0
             && b > 0.0
@@ -394,7 +411,7 @@ impl Fastsim {
         // and the totals are summed in strip order.
         while j < ny {
             let mut sums = [[0.0; 4]; 16];
-            let n_here = if single {
+            let n_here = if mode != Loop::Double {
                 // single precision: sixteen or eight strips at a time, with or without AVX
                 // (the grouping does not change a strip's result)
                 if j + 16 <= ny {
@@ -411,20 +428,20 @@ impl Fastsim {
             } else {
                 1
             };
-            match (n_here, field, single) {
-                (16, false, true) => sums = strips_f32::<16, false>(s, j, &k, simd),
-                (16, true, true) => sums = strips_f32::<16, true>(s, j, &k, simd),
-                (8, false, true) => {
+            match (n_here, mode) {
+                (16, Loop::SingleForces) => sums = strips_f32::<16, false>(s, j, &k, simd),
+                (16, Loop::SingleField) => sums = strips_f32::<16, true>(s, j, &k, simd),
+                (8, Loop::SingleForces) => {
                     sums[..8].copy_from_slice(&strips_f32::<8, false>(s, j, &k, simd))
                 }
-                (8, true, true) => {
+                (8, Loop::SingleField) => {
                     sums[..8].copy_from_slice(&strips_f32::<8, true>(s, j, &k, simd))
                 }
-                (_, false, true) => sums[0] = strips_f32::<1, false>(s, j, &k, false)[0],
-                (_, true, true) => sums[0] = strips_f32::<1, true>(s, j, &k, false)[0],
-                (8, _, false) => sums[..8].copy_from_slice(&strips::<8, true>(s, j, &k, simd)),
-                (4, _, false) => sums[..4].copy_from_slice(&strips::<4, true>(s, j, &k, simd)),
-                (_, _, false) => sums[0] = strips::<1, true>(s, j, &k, false)[0],
+                (_, Loop::SingleForces) => sums[0] = strips_f32::<1, false>(s, j, &k, false)[0],
+                (_, Loop::SingleField) => sums[0] = strips_f32::<1, true>(s, j, &k, false)[0],
+                (8, Loop::Double) => sums[..8].copy_from_slice(&strips::<8>(s, j, &k, simd)),
+                (4, Loop::Double) => sums[..4].copy_from_slice(&strips::<4>(s, j, &k, simd)),
+                (_, Loop::Double) => sums[0] = strips::<1>(s, j, &k, false)[0],
             }
             for t in sums.iter().take(n_here) {
                 fx += t[0];
@@ -437,10 +454,20 @@ impl Fastsim {
         s.fx = fx;
         s.fy = fy;
         s.mz = mz;
-        s.forces_only = !field;
+        s.forces_only = mode == Loop::SingleForces;
         self.slip_cells = slip_cells;
         &self.sol
     }
+}
+
+/// Which cell loop a solve runs: double precision with the per-cell field ([`Fastsim::solve`]),
+/// single precision for the forces only ([`Fastsim::solve_forces`]) or with the field
+/// ([`Fastsim::solve_single`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Loop {
+    Double,
+    SingleForces,
+    SingleField,
 }
 
 /// Per-solve constants shared by all strips.
@@ -464,7 +491,7 @@ pub(super) struct PatchConsts {
 /// the cell loop runs on the strips as one or two AVX vectors: the same operations in the same
 /// order, bit for bit the scalar result (tested).
 #[inline(always)]
-fn strips<const L: usize, const FIELD: bool>(
+fn strips<const L: usize>(
     s: &mut PatchSolution,
     j0: usize,
     k: &PatchConsts,
@@ -477,11 +504,11 @@ fn strips<const L: usize, const FIELD: bool>(
     #[cfg(target_arch = "x86_64")]
     if simd && (L == 4 || L == 8) {
         // SAFETY: `simd` is only set where AVX was detected at run time (`simd_available`).
-        let sums = unsafe { super::fastsim_avx::cells::<L, FIELD>(s, j0, &c, &lanes) };
+        let sums = unsafe { super::fastsim_avx::cells::<L>(s, j0, &c, &lanes) };
         return scale_sums(sums, &lanes.dx, dy);
     }
     let _ = simd;
-    cells::<f64, L, FIELD>(s, j0, &c, &lanes, &mut acc);
+    cells::<f64, L, true>(s, j0, &c, &lanes, &mut acc);
     scale_sums(acc, &lanes.dx, dy)
 }
 

@@ -14,12 +14,13 @@ use std::arch::x86_64::*;
 /// The cell loop of strips `j0 .. j0 + L` (`L` = 4 or 8: one or two vectors of four strips,
 /// interleaved so that the long-latency square root and division of independent strips
 /// overlap): per strip `[sum p_x, sum p_y, sum (x p_y - y p_x), slipping cells]` (before the
-/// cell area), and with `FIELD` the cell tractions and slips.
+/// cell area), and the cell tractions and slips into `s` (the double-precision loop of
+/// [`super::fastsim::Fastsim::solve`]).
 ///
 /// # Safety
 /// The processor must support AVX.
 #[target_feature(enable = "avx")]
-pub(super) unsafe fn cells<const L: usize, const FIELD: bool>(
+pub(super) unsafe fn cells<const L: usize>(
     s: &mut PatchSolution,
     j0: usize,
     k: &CellConsts<f64>,
@@ -78,33 +79,31 @@ pub(super) unsafe fn cells<const L: usize, const FIELD: bool>(
             } else {
                 (qx, qy)
             };
-            if FIELD {
-                // slip w = (L / h) (p_s - q) where the cell slips, 0 where it sticks
-                let (wx, wy) = if any {
-                    let d = _mm256_div_pd(lx, h);
-                    let wx = _mm256_and_pd(slip, _mm256_mul_pd(d, _mm256_sub_pd(tx, qx)));
-                    let d = _mm256_div_pd(ly, h);
-                    (
-                        wx,
-                        _mm256_and_pd(slip, _mm256_mul_pd(d, _mm256_sub_pd(ty, qy))),
-                    )
-                } else {
-                    (zero, zero)
-                };
-                let [bx, by, bpx, bpy] = &mut buf;
-                _mm256_storeu_pd(bx.as_mut_ptr(), wx);
-                _mm256_storeu_pd(by.as_mut_ptr(), wy);
-                _mm256_storeu_pd(bpx.as_mut_ptr(), tx);
-                _mm256_storeu_pd(bpy.as_mut_ptr(), ty);
-                let strips =
-                    (j0 + 4 * v..).zip(bx.iter().zip(by.iter()).zip(bpx.iter().zip(bpy.iter())));
-                for (j, ((&wx, &wy), (&tx, &ty))) in strips {
-                    let idx = j * nx + i;
-                    s.sx[idx] = wx;
-                    s.sy[idx] = wy;
-                    s.px[idx] = tx;
-                    s.py[idx] = ty;
-                }
+            // slip w = (L / h) (p_s - q) where the cell slips, 0 where it sticks
+            let (wx, wy) = if any {
+                let d = _mm256_div_pd(lx, h);
+                let wx = _mm256_and_pd(slip, _mm256_mul_pd(d, _mm256_sub_pd(tx, qx)));
+                let d = _mm256_div_pd(ly, h);
+                (
+                    wx,
+                    _mm256_and_pd(slip, _mm256_mul_pd(d, _mm256_sub_pd(ty, qy))),
+                )
+            } else {
+                (zero, zero)
+            };
+            let [bx, by, bpx, bpy] = &mut buf;
+            _mm256_storeu_pd(bx.as_mut_ptr(), wx);
+            _mm256_storeu_pd(by.as_mut_ptr(), wy);
+            _mm256_storeu_pd(bpx.as_mut_ptr(), tx);
+            _mm256_storeu_pd(bpy.as_mut_ptr(), ty);
+            let strips =
+                (j0 + 4 * v..).zip(bx.iter().zip(by.iter()).zip(bpx.iter().zip(bpy.iter())));
+            for (j, ((&wx, &wy), (&tx, &ty))) in strips {
+                let idx = j * nx + i;
+                s.sx[idx] = wx;
+                s.sy[idx] = wy;
+                s.px[idx] = tx;
+                s.py[idx] = ty;
             }
             an[v] = _mm256_add_pd(an[v], _mm256_and_pd(slip, one));
             ax[v] = _mm256_add_pd(ax[v], tx);
