@@ -534,7 +534,8 @@ pub struct SolverParams {
     /// all 67 metrics of the accuracy table) and the full default case: implicit 2e-4 s,
     /// 1e-4 s and 5e-5 s within every tolerance on flexible track; 3e-4 s diverges in the
     /// track. Rigid track: the implicit coupling (with its implicit wheelset spin) within
-    /// every tolerance up to 5e-4 s at 1 ms communication steps (`docs/solver.md`). With the paper's lobe search (`contact.normal_law = 0`) flexible
+    /// every tolerance up to 5e-4 s at 1 ms communication steps (`docs/solver.md`). With the
+    /// paper's lobe search (`contact.normal_law = 0`) flexible
     /// track needs 5e-5 s (at 1e-4 s the contact alternates between root and flank, max Q
     /// 196 kN against 62 kN).
     pub step: f64,
